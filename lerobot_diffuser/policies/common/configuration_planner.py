@@ -1,0 +1,124 @@
+"""What both planners can set: a `DiffusionConfig` (LeRobot's visual encoder, U-Net and scheduler
+fields, documented there) plus the fields that trajectory planning adds.
+
+Not registered as a policy type itself; `DiffuserConfig` and `DecisionDiffuserConfig` are.
+"""
+
+from dataclasses import dataclass
+
+from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
+from lerobot.utils.constants import OBS_STATE
+
+RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
+
+
+@dataclass
+class PlannerConfig(DiffusionConfig):
+    """Fields shared by `diffuser` and `decision_diffuser` (documented in each subclass)."""
+
+    # Planning window: step 0 is the current time; the first n_action_steps planned actions run.
+    n_obs_steps: int = 2
+    horizon: int = 16
+    n_action_steps: int = 8
+    drop_n_last_frames: int = 0
+
+    # CPU-practical defaults; see the README for ImageNet weights when the Hub is reachable.
+    pretrained_backbone_weights: str | None = None
+    use_group_norm: bool = True
+    crop_shape: tuple[int, int] | None = None
+    use_separate_rgb_encoder_per_camera: bool = False
+    down_dims: tuple[int, ...] = (64, 128, 256)
+    diffusion_step_embed_dim: int = 64
+
+    noise_scheduler_type: str = "DDIM"
+    num_train_timesteps: int = 100
+    num_inference_steps: int | None = 10
+    ddim_eta: float = 0.0
+    sampling_temperature: float = 1.0
+    num_candidates: int = 1
+    # Filled by validate_features: dataset labels used as conditions (see take_condition_feature).
+    condition_features: dict[str, PolicyFeature] | None = None
+
+    # Loss weight of padded (past-the-episode-end) actions is 0; padded states repeat the last state.
+    do_mask_loss_for_padding: bool = True
+
+    def __post_init__(self):
+        downsampling = 2 ** len(self.down_dims)
+        if self.horizon % downsampling != 0:
+            raise ValueError(
+                f"`horizon` ({self.horizon}) must be a multiple of 2**len(down_dims) = {downsampling} "
+                f"(the U-Net halves the time axis {len(self.down_dims)} times for down_dims={tuple(self.down_dims)}). "
+                f"Use e.g. --policy.horizon={max(downsampling, self.horizon // downsampling * downsampling)} "
+                "or fewer --policy.down_dims."
+            )
+        super().__post_init__()
+        if self.n_action_steps > self.horizon:
+            raise ValueError(
+                f"`n_action_steps` ({self.n_action_steps}) must be <= `horizon` ({self.horizon}): the planner "
+                f"can only execute actions it planned. Lower --policy.n_action_steps or raise --policy.horizon."
+            )
+        if self.n_action_steps < 1 or self.n_obs_steps < 1:
+            raise ValueError("`n_action_steps` and `n_obs_steps` must be >= 1.")
+        if self.num_candidates < 1:
+            raise ValueError(f"`num_candidates` must be >= 1, got {self.num_candidates}.")
+        if self.sampling_temperature <= 0:
+            raise ValueError(f"`sampling_temperature` must be > 0, got {self.sampling_temperature}.")
+
+    def validate_features(self) -> None:
+        # Diffusion Policy requires a camera or an environment state; planners also run state-only
+        # (the papers' own setting), so only `observation.state` and `action` are required here.
+        if self.robot_state_feature is None:
+            raise ValueError(
+                f"The {self.type} policy plans future robot states, so the dataset must have a "
+                f"`{OBS_STATE}` feature; found input features {sorted(self.input_features)}. "
+                "Rename your proprioception key to `observation.state` (lerobot-train --rename_map=...)."
+            )
+        if self.action_feature is None:
+            raise ValueError(f"The {self.type} policy needs an `action` output feature; none was found.")
+        for key, image_ft in self.image_features.items():
+            if self.crop_shape is not None and self.resize_shape is None and (
+                self.crop_shape[0] > image_ft.shape[1] or self.crop_shape[1] > image_ft.shape[2]
+            ):
+                raise ValueError(
+                    f"`crop_shape` {tuple(self.crop_shape)} does not fit in camera `{key}` of shape "
+                    f"{tuple(image_ft.shape)} (C, H, W). Set --policy.crop_shape=null or a smaller crop."
+                )
+
+    def take_condition_feature(self, key: str) -> bool:
+        """Move a label feature (e.g. returns-to-go) out of `input_features` into `condition_features`.
+
+        Such a label lives under `observation.*` only because LeRobot's processor keeps those keys;
+        it is a condition, not an observation: it must not be normalised as a state, and at inference
+        its value comes from the config, not from the environment. Returns whether it is available.
+        """
+        if self.input_features and key in self.input_features:
+            self.condition_features = {**(self.condition_features or {}), key: self.input_features.pop(key)}
+        return bool(self.condition_features) and key in self.condition_features
+
+    @property
+    def planned_state_features(self) -> dict:
+        """The state features a trajectory carries at every step: robot state, then environment state."""
+        features = {OBS_STATE: self.robot_state_feature}
+        if self.env_state_feature is not None:
+            key = next(k for k, ft in self.input_features.items() if ft.type is FeatureType.ENV)
+            features[key] = self.env_state_feature
+        return features
+
+    @property
+    def state_dim(self) -> int:
+        return sum(ft.shape[0] for ft in self.planned_state_features.values())
+
+    @property
+    def observation_delta_indices(self) -> list:
+        # History for conditioning, then the planned window (LeRobot gives every `observation.*` key
+        # these indices, images included: LeRobot issue 2794; see docs/ARCHITECTURE.md).
+        return list(range(1 - self.n_obs_steps, self.horizon))
+
+    @property
+    def action_delta_indices(self) -> list:
+        return list(range(0, self.horizon))
+
+    @property
+    def reward_delta_indices(self) -> None:
+        return None

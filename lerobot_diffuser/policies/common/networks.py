@@ -1,0 +1,99 @@
+"""Networks both planners compose: the temporal U-Net (LeRobot's), a return-condition embedding
+with classifier-free dropout, a value head over noisy trajectories, and an inverse-dynamics MLP."""
+
+import dataclasses
+
+import torch
+from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.policies.diffusion.modeling_diffusion import (
+    DiffusionConditionalUnet1d,
+    DiffusionConv1dBlock,
+    DiffusionSinusoidalPosEmb,
+)
+from lerobot.utils.constants import ACTION
+from torch import Tensor, nn
+
+from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
+
+
+def make_temporal_unet(config: PlannerConfig, transition_dim: int, global_cond_dim: int) -> DiffusionConditionalUnet1d:
+    """LeRobot's Diffusion Policy U-Net over `transition_dim` channels per step.
+
+    Its channel count comes from `config.action_feature`, so it is built from a copy of the
+    config whose action feature has the trajectory's width (DESIGN.md).
+    """
+    unet_config = dataclasses.replace(
+        config, output_features={ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(transition_dim,))}
+    )
+    return DiffusionConditionalUnet1d(unet_config, global_cond_dim=global_cond_dim)
+
+
+class ReturnCondition(nn.Module):
+    """Embeds a scalar return-to-go; `drop` rows get a learned null embedding (classifier-free guidance).
+
+    The dropout for training lives here, next to the embedding (as CleanDiffuser does), so the
+    planner only says which rows drop: Ajay et al. train with p = 0.25.
+    """
+
+    def __init__(self, embed_dim: int):
+        super().__init__()
+        self.mlp = nn.Sequential(
+            nn.Linear(1, embed_dim), nn.Mish(), nn.Linear(embed_dim, embed_dim * 2), nn.Mish(), nn.Linear(embed_dim * 2, embed_dim)
+        )
+        self.null_embedding = nn.Parameter(torch.zeros(embed_dim))
+        self.embed_dim = embed_dim
+
+    def forward(self, return_to_go: Tensor, drop: Tensor) -> Tensor:
+        embedding = self.mlp(return_to_go.reshape(-1, 1))
+        return torch.where(drop[:, None], self.null_embedding.expand_as(embedding), embedding)
+
+    @staticmethod
+    def training_drop_mask(batch_size: int, p: float, device) -> Tensor:
+        return torch.rand(batch_size, device=device) < p
+
+
+class ValueHead(nn.Module):
+    """J(tau_t, t, observation): predicts the (normalised) return-to-go of a noisy trajectory.
+
+    A small temporal-conv encoder (LeRobot's Conv1d blocks) with a timestep embedding, in the role
+    of Diffuser's `ValueFunction` (a half U-Net); its gradient guides sampling and its value at
+    t = 0 ranks candidate plans.
+    """
+
+    def __init__(self, transition_dim: int, global_cond_dim: int, hidden_dim: int, kernel_size: int, n_groups: int):
+        super().__init__()
+        self.time_embedding = nn.Sequential(DiffusionSinusoidalPosEmb(hidden_dim), nn.Linear(hidden_dim, hidden_dim), nn.Mish())
+        self.conv = nn.Sequential(
+            DiffusionConv1dBlock(transition_dim, hidden_dim, kernel_size, n_groups=n_groups),
+            nn.Conv1d(hidden_dim, hidden_dim, 3, stride=2, padding=1),
+            DiffusionConv1dBlock(hidden_dim, hidden_dim, kernel_size, n_groups=n_groups),
+        )
+        self.head = nn.Sequential(
+            nn.Linear(hidden_dim * 2 + global_cond_dim, hidden_dim), nn.Mish(), nn.Linear(hidden_dim, 1)
+        )
+
+    def forward(self, trajectory: Tensor, timestep: Tensor, global_cond: Tensor) -> Tensor:
+        """trajectory (B, H, D), timestep (B,), global_cond (B, G) -> (B,)."""
+        pooled = self.conv(trajectory.transpose(1, 2)).mean(dim=-1)
+        features = torch.cat([pooled, self.time_embedding(timestep), global_cond], dim=-1)
+        return self.head(features).squeeze(-1)
+
+
+class InverseDynamics(nn.Module):
+    """a_t = f(s_t, s_{t+1}, observation embedding) (Ajay et al. 2022, sec. 3.1)."""
+
+    def __init__(self, state_dim: int, action_dim: int, global_cond_dim: int, hidden_dim: int):
+        super().__init__()
+        self.mlp = nn.Sequential(
+            nn.Linear(2 * state_dim + global_cond_dim, hidden_dim),
+            nn.Mish(),
+            nn.Linear(hidden_dim, hidden_dim),
+            nn.Mish(),
+            nn.Linear(hidden_dim, action_dim),
+        )
+
+    def forward(self, states: Tensor, global_cond: Tensor) -> Tensor:
+        """states (B, T, S) -> actions (B, T - 1, A) for each consecutive pair."""
+        pairs = torch.cat([states[:, :-1], states[:, 1:]], dim=-1)
+        cond = global_cond[:, None].expand(-1, pairs.shape[1], -1)
+        return self.mlp(torch.cat([pairs, cond], dim=-1))

@@ -1,0 +1,164 @@
+"""One sampling entry point for both planners, over diffusers' DDPM and DDIM schedulers.
+
+`sample(...)` takes the solver (a diffusers scheduler instance), the number of steps, the guidance
+weights and the temperature as arguments, so that comparing DDPM with DDIM, or w=1.2 with w=2.0,
+is an argument and not a code path (see STYLE.md, CleanDiffuser). It supports:
+
+- an inpainting mask (Diffuser's `apply_conditioning`: the current state at step 0, a goal at the
+  last step), applied to the initial noise and after every reverse step with the clean values;
+- classifier-free guidance (Decision Diffuser, Ajay et al. 2022, eq. 3):
+  eps = eps_uncond + w * (eps_cond - eps_uncond), with both branches in one batched forward;
+- gradient guidance from a value function (Diffuser, Janner et al. 2022, sec. 3.2 / `n_step_guided_p_sample`):
+  before each reverse step, `n_guide_steps` ascent steps x <- x + guide_scale * var_t * grad J(x, t),
+  switched off for training timesteps below `t_stopgrad`;
+- a sampling temperature that scales the initial noise and the noise injected by stochastic steps
+  (Decision Diffuser samples with 0.5);
+- N candidates per batch element drawn in one batch: the conditioning is expanded once, not once per step.
+
+The denoiser is a callable `denoise_fn(x_t, t, condition, drop_condition) -> model_output` where
+`condition` is a dict of tensors with a leading batch dimension (already expanded to B * N) that the
+caller computed once per plan, and `drop_condition` is a bool tensor (batch,) saying which rows
+must ignore the classifier-free condition.
+"""
+
+from collections.abc import Callable
+
+import torch
+from diffusers.schedulers.scheduling_ddim import DDIMScheduler
+from diffusers.schedulers.scheduling_ddpm import DDPMScheduler
+from torch import Tensor
+
+DenoiseFn = Callable[[Tensor, Tensor, dict[str, Tensor], Tensor], Tensor]
+ValueFn = Callable[[Tensor, Tensor, dict[str, Tensor]], Tensor]
+
+
+def expand_for_candidates(condition: dict[str, Tensor], num_candidates: int) -> dict[str, Tensor]:
+    """Repeat every conditioning tensor so that row b*N + n is candidate n of batch element b."""
+    if num_candidates == 1:
+        return condition
+    return {key: value.repeat_interleave(num_candidates, dim=0) for key, value in condition.items()}
+
+
+def apply_inpainting(sample: Tensor, inpaint_mask: Tensor | None, inpaint_values: Tensor | None) -> Tensor:
+    if inpaint_mask is None:
+        return sample
+    return torch.where(inpaint_mask, inpaint_values, sample)
+
+
+def _posterior_std(scheduler: DDPMScheduler | DDIMScheduler, timestep: int) -> float:
+    """sqrt of the DDPM posterior variance beta~_t (Ho et al. 2020, eq. 7), used to scale value gradients."""
+    alphas_cumprod = scheduler.alphas_cumprod
+    alpha_bar_t = alphas_cumprod[timestep]
+    alpha_bar_prev = alphas_cumprod[timestep - 1] if timestep > 0 else torch.tensor(1.0)
+    beta_t = 1 - alpha_bar_t / alpha_bar_prev
+    return float(((1 - alpha_bar_prev) / (1 - alpha_bar_t) * beta_t).clamp_min(1e-20).sqrt())
+
+
+def _ddpm_step_with_temperature(
+    scheduler: DDPMScheduler, model_output: Tensor, timestep: int, sample: Tensor, temperature: float, generator
+) -> Tensor:
+    """A DDPM reverse step whose injected noise is scaled by `temperature`.
+
+    diffusers' DDPMScheduler.step draws its own noise and has no `variance_noise` argument, so we
+    take its `pred_original_sample` and recompute the posterior mean (Ho et al. 2020, eq. 7) to
+    rescale the stochastic part: x_{t-1} = mu + temperature * (x_{t-1}^{diffusers} - mu).
+    """
+    out = scheduler.step(model_output, timestep, sample, generator=generator)
+    if temperature == 1.0 or timestep == 0:
+        return out.prev_sample
+    prev_t = int(scheduler.previous_timestep(timestep))
+    alpha_bar_t = scheduler.alphas_cumprod[timestep]
+    alpha_bar_prev = scheduler.alphas_cumprod[prev_t] if prev_t >= 0 else scheduler.one
+    current_alpha_t = alpha_bar_t / alpha_bar_prev
+    current_beta_t = 1 - current_alpha_t
+    mean = (alpha_bar_prev.sqrt() * current_beta_t / (1 - alpha_bar_t)) * out.pred_original_sample + (
+        current_alpha_t.sqrt() * (1 - alpha_bar_prev) / (1 - alpha_bar_t)
+    ) * sample
+    return mean + temperature * (out.prev_sample - mean)
+
+
+def sample(
+    denoise_fn: DenoiseFn,
+    scheduler: DDPMScheduler | DDIMScheduler,
+    condition: dict[str, Tensor],
+    trajectory_shape: tuple[int, int],
+    *,
+    batch_size: int,
+    num_inference_steps: int,
+    num_candidates: int = 1,
+    inpaint_mask: Tensor | None = None,
+    inpaint_values: Tensor | None = None,
+    guidance_weight: float | None = None,
+    value_fn: ValueFn | None = None,
+    guide_scale: float = 0.0,
+    n_guide_steps: int = 0,
+    t_stopgrad: int = 0,
+    scale_grad_by_std: bool = True,
+    temperature: float = 1.0,
+    eta: float = 0.0,
+    generator: torch.Generator | None = None,
+    noise: Tensor | None = None,
+) -> Tensor:
+    """Draw `num_candidates` trajectories per batch element; returns (batch_size, num_candidates, *trajectory_shape).
+
+    Args:
+        trajectory_shape: (horizon, transition_dim) of one trajectory.
+        inpaint_mask / inpaint_values: bool mask and clean values, shaped (batch_size, horizon, dim);
+            broadcast over candidates.
+        guidance_weight: classifier-free guidance weight w; None or 1.0 runs the conditional branch only.
+        value_fn: J(x_t, t, condition) -> (batch,) value estimates, for gradient guidance.
+        temperature: scales the initial noise and any injected noise (DDPM, or DDIM with eta > 0).
+        eta: DDIM's stochasticity (0 = deterministic DDIM); ignored by DDPM.
+        noise: optional initial noise (batch_size * num_candidates, *trajectory_shape), before temperature.
+    """
+    rows = batch_size * num_candidates
+    device = next(iter(condition.values())).device if condition else torch.device("cpu")
+    condition = expand_for_candidates(condition, num_candidates)
+    if inpaint_mask is not None:
+        inpaint_mask = inpaint_mask.repeat_interleave(num_candidates, dim=0)
+        inpaint_values = inpaint_values.repeat_interleave(num_candidates, dim=0)
+
+    if noise is None:
+        noise = torch.randn((rows, *trajectory_shape), generator=generator, device=device)
+    x = apply_inpainting(noise * temperature, inpaint_mask, inpaint_values)
+
+    use_cfg = guidance_weight is not None and guidance_weight != 1.0
+    if use_cfg:
+        # Both branches in one forward: rows [0, rows) conditioned, [rows, 2 rows) unconditioned.
+        doubled_condition = {k: torch.cat([v, v]) for k, v in condition.items()}
+        drop = torch.cat([torch.zeros(rows, dtype=torch.bool), torch.ones(rows, dtype=torch.bool)]).to(device)
+    keep = torch.zeros(rows, dtype=torch.bool, device=device)
+
+    scheduler.set_timesteps(num_inference_steps)
+    for t in scheduler.timesteps:
+        timestep = int(t)
+        t_batch = torch.full((rows,), timestep, dtype=torch.long, device=device)
+
+        if value_fn is not None and guide_scale > 0 and n_guide_steps > 0 and timestep >= t_stopgrad:
+            grad_scale = guide_scale * (_posterior_std(scheduler, timestep) ** 2 if scale_grad_by_std else 1.0)
+            for _ in range(n_guide_steps):
+                # lerobot-eval plans under torch.inference_mode(); the value gradient needs autograd,
+                # and tensors made in inference mode must be cloned outside it before autograd sees them.
+                with torch.inference_mode(False), torch.enable_grad():
+                    x_req = x.clone().requires_grad_(True)
+                    value = value_fn(x_req, t_batch.clone(), {k: v.clone() for k, v in condition.items()})
+                    (grad,) = torch.autograd.grad(value.sum(), x_req)
+                x = apply_inpainting(x + grad_scale * grad, inpaint_mask, inpaint_values)
+
+        if use_cfg:
+            out = denoise_fn(torch.cat([x, x]), torch.cat([t_batch, t_batch]), doubled_condition, drop)
+            cond_out, uncond_out = out.chunk(2)
+            model_output = uncond_out + guidance_weight * (cond_out - uncond_out)
+        else:
+            model_output = denoise_fn(x, t_batch, condition, keep)
+
+        if isinstance(scheduler, DDIMScheduler):
+            variance_noise = None
+            if eta > 0:
+                variance_noise = temperature * torch.randn(x.shape, generator=generator, device=device)
+            x = scheduler.step(model_output, timestep, x, eta=eta, variance_noise=variance_noise).prev_sample
+        else:
+            x = _ddpm_step_with_temperature(scheduler, model_output, timestep, x, temperature, generator)
+        x = apply_inpainting(x, inpaint_mask, inpaint_values)
+
+    return x.reshape(batch_size, num_candidates, *trajectory_shape)

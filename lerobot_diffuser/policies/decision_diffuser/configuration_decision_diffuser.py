@@ -1,0 +1,82 @@
+from dataclasses import dataclass
+
+from lerobot.configs import PreTrainedConfig
+
+from lerobot_diffuser.policies.common.configuration_planner import RETURN_LABEL_COMMAND, PlannerConfig
+
+
+@PreTrainedConfig.register_subclass("decision_diffuser")
+@dataclass
+class DecisionDiffuserConfig(PlannerConfig):
+    """Decision Diffuser (Ajay et al. 2022, "Is Conditional Generative Modeling All You Need for
+    Decision Making?").
+
+    Denoises future *states* only ([robot state, environment state] for `horizon` steps, the current
+    state inpainted at step 0), conditioned on a desired return-to-go through classifier-free
+    guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
+    a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, turns consecutive planned states
+    into the actions that run. Executes `n_action_steps` (<= horizon - 1) actions, then replans.
+    Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
+    fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
+
+    Return conditioning:
+        return_key: the dataset's returns-to-go feature (default "observation.return_to_go", as
+            written by `lerobot-diffuser-label-returns`, normalised there to [0, 1] with 1.0 = the best
+            return-to-go in the data). It is a condition, not an observation: it is not normalised
+            again and is not read from the environment.
+        target_return: the return-to-go asked for at inference, in the same units (default 1.0).
+        condition_dropout: probability of dropping the return condition in training, which teaches
+            the unconditional model used by classifier-free guidance (paper: 0.25).
+        guidance_weight: classifier-free guidance weight w, eps = eps_u + w (eps_c - eps_u) (default 1.2).
+        sampling_temperature: scales the initial and injected noise (paper: 0.5).
+        return_spec / return_discount / return_normalisation: recorded from the labelled dataset's
+            `meta/returns.json` at training time, so that a checkpoint says what `target_return` means.
+
+    Diffusion:
+        prediction_type: "epsilon" (default, as the paper) or "sample".
+
+    Inverse dynamics:
+        inverse_dynamics_hidden_dim: width of the 2-hidden-layer MLP (default 256).
+        inverse_dynamics_weight: weight of its loss next to the diffusion loss (default 1.0).
+
+    Candidates:
+        num_candidates: plans drawn per planning step in one batch (default 1); the first runs
+            unless a feasibility filter or ranking says otherwise.
+    """
+
+    prediction_type: str = "epsilon"
+    clip_sample: bool = True
+    sampling_temperature: float = 0.5
+
+    return_key: str = "observation.return_to_go"
+    target_return: float = 1.0
+    condition_dropout: float = 0.25
+    guidance_weight: float = 1.2
+    return_embed_dim: int = 64
+    return_spec: dict | None = None
+    return_discount: float | None = None
+    return_normalisation: dict | None = None
+
+    inverse_dynamics_hidden_dim: int = 256
+    inverse_dynamics_weight: float = 1.0
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.n_action_steps > self.horizon - 1:
+            raise ValueError(
+                f"decision_diffuser derives action t from planned states t and t+1, so `n_action_steps` "
+                f"({self.n_action_steps}) must be <= horizon - 1 ({self.horizon - 1})."
+            )
+        if not 0.0 <= self.condition_dropout < 1.0:
+            raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
+
+    def validate_features(self) -> None:
+        super().validate_features()
+        if not self.take_condition_feature(self.return_key):
+            raise ValueError(
+                f"decision_diffuser conditions on returns-to-go, but the dataset has no `{self.return_key}` "
+                f"feature (input features: {sorted(self.input_features or {})}). Label the dataset first: "
+                f"`{RETURN_LABEL_COMMAND} --repo_id=... --root=IN --output_repo_id=... --output_root=OUT "
+                f"--reward.type=sparse_success`, then train on OUT; or point --policy.return_key at the "
+                "returns-to-go feature your dataset has."
+            )

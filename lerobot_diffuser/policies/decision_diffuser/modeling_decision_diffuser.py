@@ -1,0 +1,131 @@
+"""Decision Diffuser (Ajay et al. 2022): denoise future states conditioned on a return-to-go with
+classifier-free guidance; an inverse-dynamics head turns consecutive planned states into actions."""
+
+import torch
+import torch.nn.functional as F  # noqa: N812
+from lerobot.utils.constants import ACTION
+from torch import Tensor, nn
+
+from lerobot_diffuser.policies.common.encoder import ObservationEncoder
+from lerobot_diffuser.policies.common.networks import InverseDynamics, ReturnCondition, make_temporal_unet
+from lerobot_diffuser.policies.common.policy import PlannedCandidates, PlannerPolicy, planned_states
+from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+from lerobot_diffuser.policies.diffuser.modeling_diffuser import make_noise_scheduler
+
+
+class DecisionDiffuserModel(nn.Module):
+    def __init__(self, config: DecisionDiffuserConfig):
+        super().__init__()
+        self.config = config
+        self.state_dim = config.state_dim
+        self.encoder = ObservationEncoder(config)
+        self.return_condition = ReturnCondition(config.return_embed_dim)
+        self.unet = make_temporal_unet(config, self.state_dim, self.encoder.output_dim + config.return_embed_dim)
+        self.inverse_dynamics = InverseDynamics(
+            self.state_dim, config.action_feature.shape[0], self.encoder.output_dim, config.inverse_dynamics_hidden_dim
+        )
+        self.noise_scheduler = make_noise_scheduler(config)
+
+    def encode(self, batch: dict[str, Tensor]) -> Tensor:
+        return self.encoder(batch)
+
+    def _inpainting(self, current_state: Tensor) -> tuple[Tensor, Tensor]:
+        shape = (current_state.shape[0], self.config.horizon, self.state_dim)
+        mask = torch.zeros(shape, dtype=torch.bool, device=current_state.device)
+        mask[:, 0] = True
+        values = torch.zeros(shape, dtype=current_state.dtype, device=current_state.device)
+        values[:, 0] = current_state
+        return mask, values
+
+    def _denoise(self, x_t: Tensor, t: Tensor, observation_cond: Tensor, return_to_go: Tensor, drop: Tensor) -> Tensor:
+        global_cond = torch.cat([observation_cond, self.return_condition(return_to_go, drop)], dim=-1)
+        return self.unet(x_t, t, global_cond=global_cond)
+
+    def compute_loss(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+        config = self.config
+        n_obs = config.n_obs_steps
+        observation_cond = self.encode(batch)
+        states = planned_states(batch, config)[:, n_obs - 1 :]  # (B, H, S), step 0 = now
+        return_to_go = batch[config.return_key][:, n_obs - 1].reshape(-1).float()
+        drop = ReturnCondition.training_drop_mask(states.shape[0], config.condition_dropout, states.device)
+        mask, values = self._inpainting(states[:, 0])
+
+        noise = torch.randn_like(states)
+        timesteps = torch.randint(0, config.num_train_timesteps, (states.shape[0],), device=states.device)
+        noisy = apply_inpainting(self.noise_scheduler.add_noise(states, noise, timesteps), mask, values)
+        prediction = self._denoise(noisy, timesteps, observation_cond, return_to_go, drop)
+        target = states if config.prediction_type == "sample" else noise
+        weights = (~mask).float()
+        diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / weights.sum()
+
+        # Inverse dynamics on the data's own consecutive states (Ajay et al. train it on real transitions).
+        predicted_actions = self.inverse_dynamics(states, observation_cond)
+        action_error = F.mse_loss(predicted_actions, batch[ACTION][:, :-1], reduction="none").mean(dim=-1)
+        valid = torch.ones_like(action_error)
+        if config.do_mask_loss_for_padding and "action_is_pad" in batch:
+            valid = (~batch["action_is_pad"][:, :-1]).float()
+        inverse_dynamics_loss = (action_error * valid).sum() / valid.sum().clamp_min(1)
+        loss = diffusion_loss + config.inverse_dynamics_weight * inverse_dynamics_loss
+        return loss, {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}
+
+    def plan(self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None) -> PlannedCandidates:
+        config = self.config
+        batch_size = global_cond.shape[0]
+        mask, values = self._inpainting(planned_states(batch, config)[:, -1])
+        target = torch.full((batch_size,), config.target_return, dtype=global_cond.dtype, device=global_cond.device)
+
+        def denoise_fn(x_t, t, condition, drop_condition):
+            return self._denoise(x_t, t, condition["observation"], condition["return_to_go"], drop_condition)
+
+        states = sample(
+            denoise_fn,
+            self.noise_scheduler,
+            {"observation": global_cond, "return_to_go": target},
+            (config.horizon, self.state_dim),
+            batch_size=batch_size,
+            num_inference_steps=config.num_inference_steps or config.num_train_timesteps,
+            num_candidates=num_candidates,
+            inpaint_mask=mask,
+            inpaint_values=values,
+            guidance_weight=config.guidance_weight,
+            temperature=config.sampling_temperature,
+            eta=config.ddim_eta,
+            generator=generator,
+            noise=noise,
+        )
+        actions = self.inverse_dynamics(states.flatten(0, 1), global_cond.repeat_interleave(num_candidates, dim=0))
+        conditioning = {"target_return": config.target_return, "guidance_weight": config.guidance_weight}
+        return PlannedCandidates(
+            actions=actions.reshape(batch_size, num_candidates, *actions.shape[1:]),
+            states=states,
+            scores=None,
+            conditioning=conditioning,
+        )
+
+
+class DecisionDiffuserPolicy(PlannerPolicy):
+    """Decision Diffuser as a LeRobot policy: `lerobot-train --policy.type=decision_diffuser`."""
+
+    config_class = DecisionDiffuserConfig
+    name = "decision_diffuser"
+
+    def __init__(self, config: DecisionDiffuserConfig, dataset_stats: dict | None = None, dataset_meta=None, **kwargs):
+        super().__init__(config, dataset_stats=dataset_stats, **kwargs)
+        if dataset_meta is not None:
+            self._record_return_labelling(dataset_meta)
+
+    def _record_return_labelling(self, dataset_meta) -> None:
+        """Copy the labelled dataset's reward spec, discount and scale into the config (saved with the checkpoint)."""
+        try:
+            from lerobot_diffuser.returns import load_return_metadata
+        except ImportError:
+            return
+        metadata = load_return_metadata(dataset_meta.root)
+        if metadata and metadata.get("return_key") == self.config.return_key:
+            self.config.return_spec = metadata.get("reward_spec")
+            self.config.return_discount = metadata.get("discount")
+            self.config.return_normalisation = metadata.get("normalisation")
+
+    def make_model(self, config: DecisionDiffuserConfig) -> DecisionDiffuserModel:
+        return DecisionDiffuserModel(config)

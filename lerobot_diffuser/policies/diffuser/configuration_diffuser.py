@@ -1,0 +1,108 @@
+from dataclasses import dataclass
+
+from lerobot.configs import PreTrainedConfig
+
+from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
+
+
+@PreTrainedConfig.register_subclass("diffuser")
+@dataclass
+class DiffuserConfig(PlannerConfig):
+    """Diffuser (Janner et al. 2022, "Planning with Diffusion for Flexible Behavior Synthesis").
+
+    Denoises a whole trajectory of `horizon` steps whose every step is [action, robot state,
+    environment state]; conditions by inpainting the current state at step 0 (and a goal at the
+    last step when `goal_feature` is set) and, through the U-Net's global conditioning, on the
+    camera embedding of the last `n_obs_steps` frames. Executes the first `n_action_steps` planned
+    actions, then replans. Inherits every field of LeRobot's `DiffusionConfig` (vision backbone,
+    crop, U-Net and scheduler settings, optimiser); the ones it changes or adds:
+
+    Planning window:
+        n_obs_steps: frames of camera/state history encoded for conditioning (default 2).
+        horizon: planned steps H, step 0 = now; must be a multiple of 2**len(down_dims) (default 16).
+        n_action_steps: planned actions executed before replanning; <= horizon (default 8).
+        drop_n_last_frames: episode-end frames never used as a window start (default 0: windows
+            that run past the end are padded with the last state and their padded actions masked).
+
+    Encoder (LeRobot's DiffusionRgbEncoder, encoded once per plan):
+        pretrained_backbone_weights: torchvision weights name, default None (no Hub access here;
+            "ResNet18_Weights.IMAGENET1K_V1" for ImageNet weights, with use_group_norm=false).
+        use_group_norm: GroupNorm instead of BatchNorm in the backbone (default True).
+        crop_shape: (H, W) random crop in training / center crop at inference, None = no crop.
+        use_separate_rgb_encoder_per_camera: one backbone per camera (default False: shared by
+            cameras of the same size; cameras of different sizes always get their own).
+
+    Temporal U-Net (LeRobot's DiffusionConditionalUnet1d over the trajectory channels):
+        down_dims: channels per U-Net stage (default (64, 128, 256), CPU-practical; the paper's
+            U-Net is closer to (128, 256, 512)).
+        diffusion_step_embed_dim: timestep embedding width (default 64).
+
+    Diffusion:
+        prediction_type: "sample" (predict x0, as the paper) or "epsilon" (default "sample").
+        noise_scheduler_type: "DDIM" (default, fast) or "DDPM".
+        num_train_timesteps: forward-process steps (default 100).
+        num_inference_steps: reverse steps at planning time (default 10).
+        ddim_eta: DDIM stochasticity, 0 = deterministic (default 0).
+        sampling_temperature: scales the initial and injected noise (default 1.0).
+        action_weight: loss weight of the first planned action (paper: 10).
+        do_mask_loss_for_padding: zero loss on actions padded past the episode end (default True).
+
+    Goal conditioning:
+        goal_feature: an observation key holding a goal for the planned state (e.g. a target
+            position); None = no goal. When set, the last planned step's state dims
+            `goal_state_dims` are inpainted with it (in training: with the window's own last state).
+        goal_state_dims: indices into the planned state [observation.state, environment_state]
+            that the goal fixes; None = the first len(goal) dims.
+
+    Value guidance and ranking (Janner et al. sec. 3.2):
+        value_key: returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the
+            value head J(tau_t, t); default "observation.return_to_go".
+        train_value: None = train the value head iff the dataset has `value_key`; True requires it.
+        guide_scale: value-gradient step size alpha (paper default 0.1; 0 disables guidance).
+        n_guide_steps: gradient steps per reverse step (paper default 2).
+        t_stopgrad: no guidance at training timesteps below this (paper default 2).
+        scale_grad_by_std: multiply the gradient by the posterior variance (paper: True).
+        num_candidates: plans drawn per planning step in one batch; ranked by the value head when
+            trained, otherwise candidate 0 runs (default 1).
+    """
+
+    prediction_type: str = "sample"
+    clip_sample: bool = True
+    action_weight: float = 10.0
+
+    goal_feature: str | None = None
+    goal_state_dims: list[int] | None = None
+
+    value_key: str = "observation.return_to_go"
+    train_value: bool | None = None
+    value_hidden_dim: int = 128
+    guide_scale: float = 0.1
+    n_guide_steps: int = 2
+    t_stopgrad: int = 2
+    scale_grad_by_std: bool = True
+
+    def validate_features(self) -> None:
+        super().validate_features()
+        has_value = self.take_condition_feature(self.value_key)
+        if self.train_value and not has_value:
+            raise ValueError(
+                f"--policy.train_value=true needs the returns-to-go feature `{self.value_key}`, which the "
+                f"dataset lacks. Label it first with `lerobot-diffuser-label-returns`, or pass "
+                "--policy.train_value=false."
+            )
+        if self.train_value is None:
+            self.train_value = has_value
+        if self.goal_feature is not None:
+            if self.goal_feature not in self.input_features:
+                raise ValueError(
+                    f"--policy.goal_feature={self.goal_feature} is not a feature of the dataset; "
+                    f"available: {sorted(self.input_features)}."
+                )
+            goal_dim = self.input_features[self.goal_feature].shape[0]
+            dims = self.goal_state_dims if self.goal_state_dims is not None else list(range(goal_dim))
+            if len(dims) != goal_dim or any(d < 0 or d >= self.state_dim for d in dims):
+                raise ValueError(
+                    f"--policy.goal_state_dims={dims} must list {goal_dim} indices (the size of "
+                    f"`{self.goal_feature}`) into the planned state of size {self.state_dim}."
+                )
+            self.goal_state_dims = dims

@@ -1,0 +1,151 @@
+"""Diffuser (Janner et al. 2022): denoise [action, state] trajectories, inpaint the current state
+(and goal), optionally guide by and rank with a learned value head."""
+
+import torch
+import torch.nn.functional as F  # noqa: N812
+from lerobot.policies.diffusion.modeling_diffusion import _make_noise_scheduler
+from lerobot.utils.constants import ACTION
+from torch import Tensor, nn
+
+from lerobot_diffuser.policies.common.encoder import ObservationEncoder
+from lerobot_diffuser.policies.common.networks import ValueHead, make_temporal_unet
+from lerobot_diffuser.policies.common.policy import PlannedCandidates, PlannerPolicy, planned_states
+from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
+from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
+
+
+def make_noise_scheduler(config):
+    return _make_noise_scheduler(
+        config.noise_scheduler_type,
+        num_train_timesteps=config.num_train_timesteps,
+        beta_start=config.beta_start,
+        beta_end=config.beta_end,
+        beta_schedule=config.beta_schedule,
+        clip_sample=config.clip_sample,
+        clip_sample_range=config.clip_sample_range,
+        prediction_type=config.prediction_type,
+    )
+
+
+class DiffuserModel(nn.Module):
+    def __init__(self, config: DiffuserConfig):
+        super().__init__()
+        self.config = config
+        self.action_dim = config.action_feature.shape[0]
+        self.transition_dim = self.action_dim + config.state_dim
+        self.encoder = ObservationEncoder(config)
+        self.unet = make_temporal_unet(config, self.transition_dim, self.encoder.output_dim)
+        self.noise_scheduler = make_noise_scheduler(config)
+        self.value_head = (
+            ValueHead(self.transition_dim, self.encoder.output_dim, config.value_hidden_dim, config.kernel_size, config.n_groups)
+            if config.train_value
+            else None
+        )
+        # Janner et al.: the first action's loss is weighted by action_weight (paper: 10).
+        loss_weights = torch.ones(config.horizon, self.transition_dim)
+        loss_weights[0, : self.action_dim] = config.action_weight
+        self.register_buffer("loss_weights", loss_weights, persistent=False)
+
+    def encode(self, batch: dict[str, Tensor]) -> Tensor:
+        return self.encoder(batch)
+
+    def _inpainting(self, current_state: Tensor, goal: Tensor | None) -> tuple[Tensor, Tensor]:
+        """Mask and clean values: the current state at step 0, the goal dims at the last step."""
+        batch_size = current_state.shape[0]
+        mask = torch.zeros(batch_size, self.config.horizon, self.transition_dim, dtype=torch.bool, device=current_state.device)
+        values = torch.zeros(mask.shape, dtype=current_state.dtype, device=current_state.device)
+        mask[:, 0, self.action_dim :] = True
+        values[:, 0, self.action_dim :] = current_state
+        if goal is not None:
+            goal_columns = [self.action_dim + d for d in self.config.goal_state_dims]
+            mask[:, -1, goal_columns] = True
+            values[:, -1, goal_columns] = goal
+        return mask, values
+
+    def compute_loss(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+        n_obs = self.config.n_obs_steps
+        global_cond = self.encode(batch)
+        states = planned_states(batch, self.config)[:, n_obs - 1 :]  # (B, H, S), step 0 = now
+        trajectory = torch.cat([batch[ACTION], states], dim=-1)
+        goal = states[:, -1, self.config.goal_state_dims] if self.config.goal_feature else None
+        mask, values = self._inpainting(states[:, 0], goal)
+
+        noise = torch.randn_like(trajectory)
+        timesteps = torch.randint(0, self.config.num_train_timesteps, (trajectory.shape[0],), device=trajectory.device)
+        noisy = apply_inpainting(self.noise_scheduler.add_noise(trajectory, noise, timesteps), mask, values)
+        prediction = self.unet(noisy, timesteps, global_cond=global_cond)
+        target = trajectory if self.config.prediction_type == "sample" else noise
+
+        # Inpainted entries are given, not predicted: no loss there. Padded actions: no loss either.
+        weights = self.loss_weights.expand_as(trajectory) * (~mask)
+        if self.config.do_mask_loss_for_padding and "action_is_pad" in batch:
+            pad = torch.zeros_like(mask)
+            pad[..., : self.action_dim] = batch["action_is_pad"][..., None]
+            weights = weights * (~pad)
+        diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / (weights > 0).sum().clamp_min(1)
+        info = {"diffusion_loss": diffusion_loss.item()}
+        loss = diffusion_loss
+        if self.value_head is not None:
+            return_to_go = batch[self.config.value_key][:, n_obs - 1].reshape(-1).float()
+            # The value head learns from the same noisy trajectories it will guide (Janner et al. sec. 3.2).
+            value = self.value_head(noisy.detach(), timesteps, global_cond.detach())
+            value_loss = F.mse_loss(value, return_to_go)
+            info["value_loss"] = value_loss.item()
+            loss = loss + value_loss
+        return loss, info
+
+    def plan(self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None) -> PlannedCandidates:
+        config = self.config
+        current_state = planned_states(batch, config)[:, -1]
+        mask, values = self._inpainting(current_state, goal)
+        guide = self.value_head is not None and config.guide_scale > 0 and config.n_guide_steps > 0
+
+        def denoise_fn(x_t, t, condition, drop_condition):
+            return self.unet(x_t, t, global_cond=condition["global_cond"])
+
+        def value_fn(x_t, t, condition):
+            return self.value_head(x_t, t, condition["global_cond"])
+
+        trajectories = sample(
+            denoise_fn,
+            self.noise_scheduler,
+            {"global_cond": global_cond},
+            (config.horizon, self.transition_dim),
+            batch_size=global_cond.shape[0],
+            num_inference_steps=config.num_inference_steps or config.num_train_timesteps,
+            num_candidates=num_candidates,
+            inpaint_mask=mask,
+            inpaint_values=values,
+            value_fn=value_fn if guide else None,
+            guide_scale=config.guide_scale,
+            n_guide_steps=config.n_guide_steps,
+            t_stopgrad=config.t_stopgrad,
+            scale_grad_by_std=config.scale_grad_by_std,
+            temperature=config.sampling_temperature,
+            eta=config.ddim_eta,
+            generator=generator,
+            noise=noise,
+        )
+        scores = None
+        if self.value_head is not None:
+            flat = trajectories.flatten(0, 1)
+            t0 = torch.zeros(flat.shape[0], dtype=torch.long, device=flat.device)
+            scores = self.value_head(flat, t0, global_cond.repeat_interleave(num_candidates, dim=0))
+            scores = scores.reshape(trajectories.shape[:2])
+        conditioning = {"goal": None if goal is None else goal.detach().cpu().numpy(), "value_guidance": guide}
+        return PlannedCandidates(
+            actions=trajectories[..., : self.action_dim],
+            states=trajectories[..., self.action_dim :],
+            scores=scores,
+            conditioning=conditioning,
+        )
+
+
+class DiffuserPolicy(PlannerPolicy):
+    """Diffuser as a LeRobot policy: `lerobot-train --policy.type=diffuser`."""
+
+    config_class = DiffuserConfig
+    name = "diffuser"
+
+    def make_model(self, config: DiffuserConfig) -> DiffuserModel:
+        return DiffuserModel(config)
