@@ -21,15 +21,16 @@ RETURN_KEY = "observation.return_to_go"
 GOAL_XY = np.array([256.0, 256.0])
 
 
-def _features(with_images: bool) -> dict:
+def _features(with_images: bool, label_returns: bool) -> dict:
     features = {
         OBS_STATE: {"dtype": "float32", "shape": (2,), "names": ["x", "y"]},
         ACTION: {"dtype": "float32", "shape": (2,), "names": ["x", "y"]},
         "next.reward": {"dtype": "float32", "shape": (1,), "names": None},
         "next.done": {"dtype": "bool", "shape": (1,), "names": None},
         "next.success": {"dtype": "bool", "shape": (1,), "names": None},
-        RETURN_KEY: {"dtype": "float32", "shape": (1,), "names": None},
     }
+    if label_returns:
+        features[RETURN_KEY] = {"dtype": "float32", "shape": (1,), "names": None}
     if with_images:
         features[OBS_IMAGE] = {"dtype": "image", "shape": (96, 96, 3), "names": ["height", "width", "channels"]}
     else:
@@ -56,10 +57,11 @@ def collect_pusht(
     with_images: bool = True,
     discount: float = 0.99,
     action_noise: float = 8.0,
+    label_returns: bool = True,
 ) -> LeRobotDataset:
     obs_type = "pixels_agent_pos" if with_images else "environment_state_agent_pos"
     env = gym.make("gym_pusht/PushT-v0", obs_type=obs_type, render_mode="rgb_array", max_episode_steps=max_steps)
-    dataset = LeRobotDataset.create(repo_id, fps=10, features=_features(with_images), root=root, use_videos=False)
+    dataset = LeRobotDataset.create(repo_id, fps=10, features=_features(with_images, label_returns), root=root, use_videos=False)
     rng = np.random.default_rng(seed)
     episode_frames, raw_returns = [], []
     for episode in range(episodes):
@@ -93,7 +95,8 @@ def collect_pusht(
     high = max(r.max() for r in raw_returns)
     for frames, returns in zip(episode_frames, raw_returns, strict=True):
         for frame, value in zip(frames, returns, strict=True):
-            frame[RETURN_KEY] = np.array([(value - low) / max(high - low, 1e-8)], dtype=np.float32)
+            if label_returns:
+                frame[RETURN_KEY] = np.array([(value - low) / max(high - low, 1e-8)], dtype=np.float32)
             dataset.add_frame({**frame, "task": "Push the T-shaped block onto the target."})
         dataset.save_episode()
     dataset.finalize()

@@ -4,9 +4,9 @@ fields, documented there) plus the fields that trajectory planning adds.
 Not registered as a policy type itself; `DiffuserConfig` and `DecisionDiffuserConfig` are.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 from lerobot.utils.constants import OBS_STATE
 
@@ -22,6 +22,17 @@ class PlannerConfig(DiffusionConfig):
     horizon: int = 16
     n_action_steps: int = 8
     drop_n_last_frames: int = 0
+
+    # Diffusion Policy leaves the environment state unnormalised (no "ENV" entry); a planner
+    # denoises it, so it is scaled to [-1, 1] like the robot state.
+    normalization_mapping: dict[str, NormalizationMode] = field(
+        default_factory=lambda: {
+            "VISUAL": NormalizationMode.MEAN_STD,
+            "STATE": NormalizationMode.MIN_MAX,
+            "ENV": NormalizationMode.MIN_MAX,
+            "ACTION": NormalizationMode.MIN_MAX,
+        }
+    )
 
     # CPU-practical defaults; see the README for ImageNet weights when the Hub is reachable.
     pretrained_backbone_weights: str | None = None

@@ -41,7 +41,8 @@ class PhysicalUnits(nn.Module):
 
     def _step(self, key: str) -> NormalizerProcessorStep:
         stats = {key: {stat: getattr(self, _buffer_name(key, stat)) for stat in _STAT_NAMES}}
-        norm_map = {self.features[key].type: self.norm_map.get(self.features[key].type.value)}
+        mode = self.norm_map.get(self.features[key].type.value, NormalizationMode.IDENTITY)
+        norm_map = {self.features[key].type: mode}
         return NormalizerProcessorStep(features={key: self.features[key]}, norm_map=norm_map, stats=stats)
 
     def unnormalize(self, key: str, tensor: Tensor) -> Tensor:

@@ -1,0 +1,44 @@
+"""Run LeRobot's and our console scripts as a user would."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+BIN = Path(sys.executable).parent
+
+# Small enough for two CPU cores; every test that trains uses these.
+TINY_POLICY_FLAGS = [
+    "--policy.down_dims=[16,32]",
+    "--policy.horizon=8",
+    "--policy.n_action_steps=4",
+    "--policy.diffusion_step_embed_dim=16",
+    "--policy.spatial_softmax_num_keypoints=8",
+    "--policy.vision_backbone=resnet18",
+]
+
+
+def run_cli(command: str, *args: str, timeout: int = 600) -> subprocess.CompletedProcess:
+    """Run one of the installed console scripts (lerobot-train, lerobot-eval, ...) and fail with its output."""
+    result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=timeout)
+    if result.returncode != 0:
+        raise AssertionError(f"{command} exited {result.returncode}\n--- stdout\n{result.stdout[-4000:]}\n--- stderr\n{result.stderr[-6000:]}")
+    return result
+
+
+def train_args(policy_type: str, dataset_root: Path, output_dir: Path, steps: int = 4, *extra: str) -> list[str]:
+    return [
+        f"--policy.type={policy_type}",
+        "--dataset.repo_id=local/pusht_scripted",
+        f"--dataset.root={dataset_root}",
+        "--policy.push_to_hub=false",
+        "--policy.device=cpu",
+        f"--steps={steps}",
+        "--batch_size=4",
+        "--num_workers=0",
+        f"--save_freq={steps}",
+        "--log_freq=1",
+        "--wandb.enable=false",
+        f"--output_dir={output_dir}",
+        *TINY_POLICY_FLAGS,
+        *extra,
+    ]

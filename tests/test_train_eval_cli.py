@@ -1,0 +1,82 @@
+"""What a user does: lerobot-train both planners on a LeRobotDataset, resume, and lerobot-eval on pusht."""
+
+import json
+import pytest
+from safetensors.torch import load_file
+
+from cli_helpers import run_cli, train_args
+
+CASES = [
+    ("diffuser", "pusht_image_dataset", "pixels_agent_pos"),
+    ("decision_diffuser", "pusht_image_dataset", "pixels_agent_pos"),
+    ("diffuser", "pusht_state_dataset", "environment_state_agent_pos"),
+    ("decision_diffuser", "pusht_state_dataset", "environment_state_agent_pos"),
+]
+
+
+@pytest.mark.parametrize(("policy_type", "dataset_fixture", "obs_type"), CASES)
+def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, tmp_path):
+    dataset_root = request.getfixturevalue(dataset_fixture)
+    out = tmp_path / "train"
+    run_cli("lerobot-train", *train_args(policy_type, dataset_root, out, 2))
+
+    checkpoint = out / "checkpoints" / "last" / "pretrained_model"
+    config = json.loads((checkpoint / "config.json").read_text())
+    assert config["type"] == policy_type
+    assert (checkpoint / "model.safetensors").exists()
+    assert (checkpoint / "policy_preprocessor.json").exists()
+    # The returns-to-go label is a condition, never an observation that the processor normalises.
+    assert "observation.return_to_go" not in config["input_features"]
+    assert "observation.return_to_go" in config["condition_features"]
+
+    # --resume=true continues from the saved step to the new --steps.
+    before = load_file(checkpoint / "model.safetensors")
+    run_cli(
+        "lerobot-train",
+        f"--config_path={checkpoint / 'train_config.json'}",
+        "--resume=true",
+        "--steps=4",
+        "--save_freq=2",
+    )
+    assert (out / "checkpoints" / "000004" / "pretrained_model" / "model.safetensors").exists()
+    after = load_file(out / "checkpoints" / "last" / "pretrained_model" / "model.safetensors")
+    assert any(not (before[k] == after[k]).all() for k in before), "resuming trained nothing"
+
+    # A real closed-loop rollout in LeRobot's pusht simulator.
+    eval_dir = tmp_path / "eval"
+    run_cli(
+        "lerobot-eval",
+        f"--policy.path={checkpoint}",
+        "--env.type=pusht",
+        f"--env.obs_type={obs_type}",
+        "--env.episode_length=12",
+        "--eval.n_episodes=1",
+        "--eval.batch_size=1",
+        "--policy.device=cpu",
+        f"--output_dir={eval_dir}",
+    )
+    info = json.loads((eval_dir / "eval_info.json").read_text())
+    assert info["overall"]["n_episodes"] == 1
+
+
+def test_decision_diffuser_on_unlabelled_dataset_names_the_key_and_the_command(tmp_path):
+    from lerobot_diffuser.pusht_data import collect_pusht
+
+    root = tmp_path / "unlabelled"
+    collect_pusht(root, episodes=1, max_steps=10, with_images=False, label_returns=False)
+    with pytest.raises(AssertionError) as error:
+        run_cli("lerobot-train", *train_args("decision_diffuser", root, tmp_path / "out", 2))
+    message = str(error.value)
+    assert "observation.return_to_go" in message
+    assert "lerobot-diffuser-label-returns" in message
+
+
+def test_push_to_hub_goes_through_lerobot(pusht_state_dataset, tmp_path):
+    """--policy.push_to_hub=true is LeRobot's own flag and check (we add no Hub code): it needs a repo id."""
+    with pytest.raises(AssertionError) as error:
+        run_cli(
+            "lerobot-train",
+            *[a for a in train_args("diffuser", pusht_state_dataset, tmp_path / "out", 2) if "push_to_hub" not in a],
+            "--policy.push_to_hub=true",
+        )
+    assert "repo_id" in str(error.value)
