@@ -2,8 +2,6 @@
 
 import hashlib
 import json
-import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -147,6 +145,31 @@ def test_labelled_dataset_loads_with_columns_stats_and_metadata(source, tmp_path
     assert load_return_metadata(source) is None
 
 
+def test_image_dataset_keeps_its_images(tmp_path):
+    camera = "observation.images.cam"
+    features = {
+        OBS_STATE: {"dtype": "float32", "shape": (2,), "names": None},
+        ACTION: {"dtype": "float32", "shape": (2,), "names": None},
+        camera: {"dtype": "image", "shape": (8, 8, 3), "names": ["height", "width", "channels"]},
+        REWARD: SCALAR,
+    }
+    dataset = LeRobotDataset.create("local/source", fps=10, features=features, root=tmp_path / "source", use_videos=False)
+    for t in range(4):
+        dataset.add_frame({
+            OBS_STATE: np.zeros(2, np.float32), ACTION: np.zeros(2, np.float32), "task": "reach",
+            camera: np.full((8, 8, 3), 40 * t, np.uint8), REWARD: np.array([t], np.float32),
+        })
+    dataset.save_episode()
+    dataset.finalize()
+    before = tree_digest(tmp_path / "source")
+    label(tmp_path / "source", tmp_path / "out", DatasetReward(), discount=1.0)
+    assert tree_digest(tmp_path / "source") == before
+    labelled = LeRobotDataset("local/labelled", root=tmp_path / "out")
+    assert labelled[3][camera].mean().item() == pytest.approx(120 / 255, abs=1e-6)
+    assert labelled[3][RETURN_TO_GO_KEY].item() == 0.0 and labelled[0][RETURN_TO_GO_KEY].item() == 1.0
+    assert camera in labelled.meta.stats
+
+
 def test_composite_terms_add_up():
     spec = CompositeReward(success_bonus=2.0, time_penalty=0.1, collision_penalty=0.5, dataset_reward_weight=3.0)
     frames = EpisodeFrames(
@@ -235,6 +258,26 @@ def test_existing_output_is_refused_unless_overwrite(source, tmp_path):
         label(source, source / "labelled", DatasetReward())
 
 
+def test_a_failed_write_leaves_no_partial_output(source, tmp_path, monkeypatch):
+    import lerobot_diffuser.returns.label as label_module
+
+    def fail(*args, **kwargs):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(label_module, "write_card", fail)  # the last step of writing
+    with pytest.raises(OSError, match="disk full"):
+        label(source, tmp_path / "out", DatasetReward())
+    assert not (tmp_path / "out").exists()
+    monkeypatch.undo()
+    label(source, tmp_path / "out", DatasetReward(), discount=1.0)
+    before = tree_digest(tmp_path / "out")
+    monkeypatch.setattr(label_module, "write_card", fail)
+    with pytest.raises(OSError, match="disk full"):
+        label(source, tmp_path / "out", DatasetReward(), discount=0.5, overwrite=True)
+    assert tree_digest(tmp_path / "out") == before, "--overwrite must put the old output back on failure"
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
+
+
 def test_command_line_flags(source, tmp_path, monkeypatch, capsys):
     argv = [
         "lerobot-diffuser-label-returns", "--repo_id=local/source", f"--root={source}",
@@ -259,34 +302,30 @@ def test_command_line_flags(source, tmp_path, monkeypatch, capsys):
 
 @pytest.mark.skipif(not DD_MODELING.exists(), reason="decision_diffuser policy not written yet")
 def test_decision_diffuser_trains_on_the_output_through_lerobot_train(tmp_path):
+    from cli_helpers import TINY_POLICY_FLAGS, run_cli
+
     rng = np.random.default_rng(0)
     source = make_dataset(tmp_path / "source", [rng.normal(size=12).tolist() for _ in range(3)])
     label(source, tmp_path / "labelled", DatasetReward())
-    command = [
-        str(Path(sys.executable).parent / "lerobot-train"),
+    run_cli(
+        "lerobot-train",
         "--policy.type=decision_diffuser",
         "--dataset.repo_id=local/labelled",
         f"--dataset.root={tmp_path / 'labelled'}",
         "--policy.push_to_hub=false",
         "--policy.device=cpu",
-        "--policy.down_dims=[16,32]",
-        "--policy.horizon=8",
-        "--policy.n_action_steps=4",
         "--steps=2",
         "--batch_size=2",
         "--num_workers=0",
-        "--save_checkpoint=true",
         "--save_freq=2",
         "--wandb.enable=false",
         f"--output_dir={tmp_path / 'train'}",
-    ]
-    env = {**os.environ, "HF_HUB_OFFLINE": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
-    run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=600)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
-    # the checkpoint records what its target_return means: the spec and scale of meta/returns.json
-    (config_file,) = (tmp_path / "train").rglob("pretrained_model/config.json")
-    policy_config = json.loads(config_file.read_text())
+        *TINY_POLICY_FLAGS,
+    )
+    # the checkpoint knows what its target_return means: the spec and scale of meta/returns.json
+    config = json.loads((tmp_path / "train/checkpoints/last/pretrained_model/config.json").read_text())
     metadata = load_return_metadata(tmp_path / "labelled")
-    assert policy_config["return_key"] == RETURN_TO_GO_KEY
-    assert policy_config["return_spec"] == metadata["reward_spec"]
-    assert policy_config["return_normalisation"] == metadata["normalisation"]
+    assert config["return_key"] == RETURN_TO_GO_KEY and RETURN_TO_GO_KEY in config["condition_features"]
+    assert config["return_spec"] == metadata["reward_spec"]
+    assert config["return_discount"] == metadata["discount"]
+    assert config["return_normalisation"] == metadata["normalisation"]

@@ -1,0 +1,183 @@
+"""The planners in-process: save/load round trip, determinism, fitting, the plan record, bad settings."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.utils.constants import ACTION, OBS_STATE
+from policy_helpers import make_config, policy_and_batch
+
+from lerobot_diffuser.policies.common.encoder import ObservationEncoder
+from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import DecisionDiffuserPolicy
+from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
+
+POLICY_CLASSES = {"diffuser": DiffuserPolicy, "decision_diffuser": DecisionDiffuserPolicy}
+
+
+def _observation(batch, n_obs_steps=2):
+    """The current frame of a training batch, as an env observation after the preprocessor."""
+    keys = [k for k in batch if k.startswith("observation.") and not k.endswith("_is_pad")]
+    return {k: batch[k][:, n_obs_steps - 1] for k in keys}
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_save_load_round_trip_gives_same_parameters_and_actions(policy_type, pusht_image_dataset, tmp_path):
+    policy, batch, *_ = policy_and_batch(policy_type, pusht_image_dataset)
+    policy.eval()
+    policy.save_pretrained(tmp_path)
+    reloaded = POLICY_CLASSES[policy_type].from_pretrained(tmp_path)
+    reloaded.eval()
+    original_state, reloaded_state = policy.state_dict(), reloaded.state_dict()
+    assert original_state.keys() == reloaded_state.keys()
+    assert all(torch.equal(original_state[k], reloaded_state[k]) for k in original_state)
+
+    observation = _observation(batch)
+    torch.manual_seed(7)
+    first = policy.predict_action_chunk(observation)
+    torch.manual_seed(7)
+    second = reloaded.predict_action_chunk(observation)
+    assert first.shape == (8, 4, 2)
+    assert torch.equal(first, second)
+    torch.manual_seed(8)
+    assert not torch.equal(first, reloaded.predict_action_chunk(observation))
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_loss_decreases_on_a_tiny_dataset(policy_type, pusht_state_dataset):
+    policy, batch, *_ = policy_and_batch(policy_type, pusht_state_dataset, batch_size=16)
+    optimizer = torch.optim.Adam(policy.get_optim_params(), lr=3e-3)
+
+    def evaluation_loss():
+        torch.manual_seed(0)  # same noise and timesteps every time
+        with torch.no_grad():
+            return policy.forward(batch)[0].item()
+
+    before = evaluation_loss()
+    policy.train()
+    for _ in range(120):
+        loss, _ = policy.forward(batch)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    policy.eval()
+    assert evaluation_loss() < 0.8 * before
+
+
+def test_select_action_replans_every_n_action_steps(pusht_state_dataset):
+    policy, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset, batch_size=2)
+    policy.eval()
+    observation = _observation(batch)
+    plans = []
+    for _ in range(8):
+        action = policy.select_action(dict(observation))
+        assert action.shape == (2, 2)
+        if not plans or policy.last_plan is not plans[-1]:
+            plans.append(policy.last_plan)
+    assert len(plans) == 2  # 8 steps / n_action_steps 4
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_plan_record_holds_all_candidates_in_physical_units(policy_type, pusht_state_dataset):
+    policy, batch, _, postprocessor, dataset = policy_and_batch(policy_type, pusht_state_dataset, num_candidates=5)
+    policy.eval()
+    observation = _observation(batch)
+    chunk = policy.predict_action_chunk(observation)
+    record = policy.last_plan
+    planned_horizon = 8 if policy_type == "diffuser" else 7
+    assert record.candidate_actions.shape == (8, 5, planned_horizon, 2)
+    assert record.candidate_states.shape == (8, 5, 8, 2 + 16)
+    assert record.state_keys == [(OBS_STATE, 2), ("observation.environment_state", 16)]
+    # Step 0 of every candidate is the current state (inpainted), in the dataset's own units (pixels).
+    raw_state = torch.stack([dataset[i][OBS_STATE][1] for i in range(8)]).numpy()
+    np.testing.assert_allclose(record.candidate_states[:, :, 0, :2], raw_state[:, None].repeat(5, 1), atol=1e-3)
+    np.testing.assert_allclose(record.observation[OBS_STATE], raw_state, atol=1e-3)
+    # The executed actions are the chosen candidate's first n_action_steps, and match what the
+    # postprocessor sends to the env.
+    rows = np.arange(8)
+    np.testing.assert_allclose(record.executed_actions, record.candidate_actions[rows, record.chosen_index, :4], atol=1e-4)
+    np.testing.assert_allclose(postprocessor(chunk).numpy(), record.executed_actions, atol=1e-3)
+    assert set(record.timings_ms) == {"encode", "denoise", "filter", "total"}
+    if policy_type == "diffuser":  # value head trained on the dataset's returns-to-go ranks candidates
+        assert record.scores.shape == (8, 5)
+        np.testing.assert_array_equal(record.chosen_index, record.scores.argmax(axis=1))
+    else:
+        assert record.conditioning["target_return"] == 1.0
+
+
+def test_diffuser_goal_is_inpainted_at_the_last_step(pusht_state_dataset):
+    # Goal: the block position (environment_state dims 2, 3 in pusht's keypoint layout are not the
+    # block centre, but any observation key of matching size serves to check the mechanism).
+    policy, batch, *_ = policy_and_batch(
+        "diffuser", pusht_state_dataset, goal_feature=OBS_STATE, goal_state_dims=[2, 3], num_candidates=2
+    )
+    policy.eval()
+    policy.predict_action_chunk(_observation(batch))
+    record = policy.last_plan
+    np.testing.assert_allclose(
+        record.candidate_states[:, :, -1, 2:4], record.observation[OBS_STATE][:, None].repeat(2, 1), atol=1e-3
+    )
+
+
+def test_encoder_takes_cameras_of_different_sizes():
+    config = make_config("diffuser")
+    config.input_features = {
+        OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(3,)),
+        "observation.images.front": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 48, 64)),
+        "observation.images.wrist": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 32, 32)),
+        "observation.images.side": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 48, 64)),
+    }
+    config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
+    encoder = ObservationEncoder(config)
+    assert len(encoder.rgb_encoders) == 2  # front and side share one backbone
+    batch = {key: torch.rand(2, 2, *ft.shape) for key, ft in config.input_features.items()}
+    assert encoder(batch).shape == (2, encoder.output_dim)
+    assert encoder.output_dim == 2 * (3 + 3 * 2 * 8)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        ({"horizon": 10}, r"multiple of 2\*\*len\(down_dims\)"),
+        ({"n_action_steps": 16}, "must be <= `horizon`"),
+        ({"num_candidates": 0}, "num_candidates"),
+    ],
+)
+def test_invalid_settings_are_rejected_with_the_fix(overrides, message):
+    with pytest.raises(ValueError, match=message):
+        make_config("diffuser", **overrides)
+
+
+def test_decision_diffuser_needs_a_state_to_derive_actions_from():
+    with pytest.raises(ValueError, match="horizon - 1"):
+        make_config("decision_diffuser", n_action_steps=8)
+
+
+@pytest.mark.parametrize(
+    ("features", "message"),
+    [
+        ({"observation.image": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 96, 96))}, "observation.state"),
+        (
+            {
+                OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(2,)),
+                "observation.image": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 64, 64)),
+            },
+            "does not fit in camera",
+        ),
+    ],
+)
+def test_missing_or_mismatched_features_are_rejected(features, message):
+    config = make_config("diffuser", crop_shape=(84, 84))
+    config.input_features = features
+    config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
+    with pytest.raises(ValueError, match=message):
+        config.validate_features()
+
+
+def test_train_value_without_returns_is_rejected():
+    config = dataclasses.replace(make_config("diffuser"), train_value=True)
+    config.input_features = {OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(2,))}
+    config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
+    with pytest.raises(ValueError, match="lerobot-diffuser-label-returns"):
+        config.validate_features()

@@ -1,0 +1,109 @@
+"""The one sampler entry point: inpainting, classifier-free guidance, value guidance, temperature, candidates."""
+
+import pytest
+import torch
+from diffusers.schedulers.scheduling_ddim import DDIMScheduler
+from diffusers.schedulers.scheduling_ddpm import DDPMScheduler
+
+from lerobot_diffuser.policies.common.sampler import sample
+
+H, D = 8, 3
+
+
+def _ddim():
+    return DDIMScheduler(num_train_timesteps=100, beta_schedule="squaredcos_cap_v2", clip_sample=False)
+
+
+def _ddpm():
+    return DDPMScheduler(num_train_timesteps=100, beta_schedule="squaredcos_cap_v2", clip_sample=False)
+
+
+def _towards(target: torch.Tensor, scheduler):
+    """Stand-in epsilon predictor whose x0 estimate is `target` (per row of the condition)."""
+
+    def denoise_fn(x_t, t, condition, drop_condition):
+        alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
+        goal = torch.where(drop_condition.reshape(-1, 1, 1), torch.zeros_like(x_t), condition["target"][:, None, :])
+        return (x_t - alpha_bar.sqrt() * goal) / (1 - alpha_bar).sqrt()
+
+    return denoise_fn
+
+
+def test_candidates_come_in_one_batch_and_differ():
+    scheduler = _ddim()
+    calls = []
+    base = _towards(None, scheduler)
+
+    def denoise_fn(x_t, t, condition, drop):
+        calls.append(x_t.shape[0])
+        return base(x_t, t, condition, drop) * 0.9
+
+    out = sample(denoise_fn, scheduler, {"target": torch.ones(2, D)}, (H, D), batch_size=2, num_inference_steps=5, num_candidates=4)
+    assert out.shape == (2, 4, H, D)
+    assert calls == [8] * 5  # B * N rows per step, one forward per step
+    assert not torch.allclose(out[0, 0], out[0, 1])
+
+
+def test_inpainted_entries_hold_their_values():
+    scheduler = _ddim()
+    mask = torch.zeros(1, H, D, dtype=torch.bool)
+    mask[:, 0, 1:] = True
+    mask[:, -1, 2] = True
+    values = torch.full((1, H, D), 0.37)
+    out = sample(
+        lambda x, t, c, d: torch.randn_like(x), scheduler, {"c": torch.zeros(1, 1)}, (H, D),
+        batch_size=1, num_inference_steps=5, num_candidates=3, inpaint_mask=mask, inpaint_values=values,
+    )
+    assert torch.all(out[:, :, 0, 1:] == 0.37) and torch.all(out[:, :, -1, 2] == 0.37)
+    assert not torch.all(out[:, :, 1:-1] == 0.37)
+
+
+def test_classifier_free_guidance_combines_both_branches():
+    scheduler = _ddim()
+    target = torch.full((1, D), 0.5)
+    noise = torch.randn(1, H, D)
+    kwargs = dict(batch_size=1, num_inference_steps=10, noise=noise)
+    denoise = _towards(target, scheduler)
+    conditional = sample(denoise, scheduler, {"target": target}, (H, D), guidance_weight=1.0, **kwargs)
+    guided = sample(denoise, scheduler, {"target": target}, (H, D), guidance_weight=2.0, **kwargs)
+    # x0 estimates: conditional -> 0.5, unconditional -> 0; w = 2 extrapolates to 2 * 0.5 - 0 = 1.0.
+    assert torch.allclose(conditional, torch.full_like(conditional, 0.5), atol=1e-4)
+    assert torch.allclose(guided, torch.full_like(guided, 1.0), atol=1e-4)
+
+
+def test_value_guidance_moves_plans_towards_higher_value():
+    scheduler = _ddpm()
+    peak = torch.full((H, D), 2.0)
+
+    def value_fn(x_t, t, condition):
+        return -((x_t - peak) ** 2).sum(dim=(1, 2))
+
+    def denoise_fn(x_t, t, condition, drop):
+        # Its x0 estimate is x_t itself: without guidance the plan stays noise; only J can move it.
+        alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
+        return (1 - alpha_bar.sqrt()) * x_t / (1 - alpha_bar).sqrt()
+
+    common = dict(batch_size=1, num_inference_steps=20, num_candidates=8, generator=torch.Generator().manual_seed(0))
+    plain = sample(denoise_fn, scheduler, {"c": torch.zeros(1, 1)}, (H, D), **common)
+    common["generator"] = torch.Generator().manual_seed(0)
+    guided = sample(
+        denoise_fn, scheduler, {"c": torch.zeros(1, 1)}, (H, D), value_fn=value_fn, guide_scale=0.1,
+        n_guide_steps=2, t_stopgrad=2, scale_grad_by_std=False, **common,
+    )
+    guided_error = (guided - peak).abs().mean()
+    assert guided_error < 0.5 * (plain - peak).abs().mean()
+
+
+@pytest.mark.parametrize("make_scheduler", [_ddim, _ddpm])
+def test_temperature_shrinks_the_spread(make_scheduler):
+    scheduler = make_scheduler()
+
+    def spread(temperature):
+        out = sample(
+            lambda x, t, c, d: 0.5 * torch.ones_like(x), scheduler, {"c": torch.zeros(1, 1)}, (H, D),
+            batch_size=1, num_inference_steps=10, num_candidates=64, temperature=temperature,
+            generator=torch.Generator().manual_seed(0),
+        )
+        return out.std(dim=1).mean()
+
+    assert spread(0.5) < 0.75 * spread(1.0)
