@@ -1,0 +1,64 @@
+"""Return labelling: make the return a declared, reproducible property of a LeRobotDataset.
+
+`lerobot-diffuser-label-returns` (`lerobot_diffuser.returns.label`) writes a new dataset whose
+frames carry, under a reward specification (`lerobot_diffuser.returns.specs`):
+
+- `next.labelled_reward`: the per-frame reward the specification defines (float32, shape (1,));
+- `observation.return_to_go`: the discounted return-to-go to the end of the episode,
+  R_t = sum_{k=t}^{T-1} discount^(k-t) r_k (the definition of both Diffuser and Decision
+  Diffuser), min-max normalised over all frames of the dataset to [0, 1]: 1.0 is the best
+  return-to-go in the data, 0.0 the worst (float32, shape (1,)). It lives under `observation.*`
+  because LeRobot's processor pipeline drops other keys;
+
+and `meta/returns.json`, read by `load_return_metadata`, which records the spec, the discount and
+the raw scale, so that a `target_return` means the same at inference as in training.
+"""
+
+import json
+from pathlib import Path
+
+from lerobot_diffuser.returns.specs import (  # noqa: F401
+    CompositeReward,
+    DatasetReward,
+    EpisodeFrames,
+    MissingColumnError,
+    ReturnLabellingError,
+    RewardSpec,
+    SparseSuccessReward,
+)
+
+RETURN_TO_GO_KEY = "observation.return_to_go"
+LABELLED_REWARD_KEY = "next.labelled_reward"
+# Column added to meta/episodes: the undiscounted return of the episode, in reward units.
+EPISODE_RETURN_KEY = "returns/episode_return"
+RETURNS_METADATA_PATH = "meta/returns.json"
+
+
+def load_return_metadata(root: str | Path) -> dict | None:
+    """The return labelling record of the dataset at `root`, or None if it was never labelled.
+
+    Keys: return_key, reward_key, episode_return_key, reward_spec (dict with "type"),
+    success_source, discount, normalisation {method, range, raw_min, raw_max}, episode_returns
+    {episode_index (int): undiscounted return}, source {repo_id, total_episodes, total_frames}.
+    A raw return-to-go maps to the stored value as (raw - raw_min) / (raw_max - raw_min).
+    """
+    path = Path(root) / RETURNS_METADATA_PATH
+    if not path.is_file():
+        return None
+    metadata = json.loads(path.read_text())
+    # JSON object keys are strings; episode indices are ints everywhere else in LeRobot.
+    metadata["episode_returns"] = {int(k): v for k, v in metadata.get("episode_returns", {}).items()}
+    return metadata
+
+
+def normalise_return(raw_return_to_go: float, metadata: dict) -> float:
+    """A raw return-to-go (reward units) in the dataset's normalised scale (1.0 = best in the data)."""
+    scale = metadata["normalisation"]
+    span = scale["raw_max"] - scale["raw_min"]
+    return 1.0 if span == 0 else (raw_return_to_go - scale["raw_min"]) / span
+
+
+def denormalise_return(return_to_go: float, metadata: dict) -> float:
+    """A normalised return-to-go (e.g. a `target_return`) back in reward units."""
+    scale = metadata["normalisation"]
+    return scale["raw_min"] + return_to_go * (scale["raw_max"] - scale["raw_min"])
