@@ -28,6 +28,9 @@ def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, 
     # The returns-to-go label is a condition, never an observation that the processor normalises.
     assert "observation.return_to_go" not in config["input_features"]
     assert "observation.return_to_go" in config["condition_features"]
+    if policy_type == "decision_diffuser":  # the checkpoint knows what its target_return means
+        assert config["return_spec"]["type"] == "dataset"
+        assert config["return_normalisation"]["range"] == [0.0, 1.0]
 
     # --resume=true continues from the saved step to the new --steps.
     before = load_file(checkpoint / "model.safetensors")
@@ -63,7 +66,7 @@ def test_decision_diffuser_on_unlabelled_dataset_names_the_key_and_the_command(t
     from lerobot_diffuser.pusht_data import collect_pusht
 
     root = tmp_path / "unlabelled"
-    collect_pusht(root, episodes=1, max_steps=10, with_images=False, label_returns=False)
+    collect_pusht(root, episodes=1, max_steps=10, with_images=False)
     with pytest.raises(AssertionError) as error:
         run_cli("lerobot-train", *train_args("decision_diffuser", root, tmp_path / "out", 2))
     message = str(error.value)

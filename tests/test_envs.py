@@ -1,0 +1,191 @@
+"""The robosuite tasks as LeRobot sees them: registration, stepping, upright frames, determinism,
+fast resets, success and per-step collision flags."""
+
+import numpy as np
+import pytest
+import torch
+
+from lerobot_diffuser.data.experts import ExpertConfig, make_expert
+from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
+
+TASKS = ["ObstacleReach", "Lift"]
+DATASET_KEYS = {
+    "ObstacleReach": {"observation.images.agentview": (3, 84, 84), "observation.state": (8,),
+                      "observation.environment_state": (6,)},
+    "Lift": {"observation.images.agentview": (3, 84, 84), "observation.state": (8,),
+             "observation.environment_state": (7,)},
+}
+
+
+@pytest.fixture(scope="module")
+def envs():
+    made = {task: make_robosuite_env(RobosuiteEnvConfig(task=task)) for task in TASKS}
+    yield made
+    for env in made.values():
+        env.close()
+
+
+def test_registered_through_lerobot_plugin_discovery():
+    from lerobot.envs.configs import EnvConfig
+    from lerobot.utils.import_utils import register_third_party_plugins
+
+    register_third_party_plugins()
+    assert EnvConfig.get_choice_class("robosuite") is RobosuiteEnvConfig
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_lerobot_sees_exactly_the_dataset_keys(task):
+    """make_env + preprocess_observation (what lerobot-eval runs) yield the collector's dataset keys."""
+    from lerobot.envs.factory import make_env
+    from lerobot.envs.utils import env_to_policy_features, preprocess_observation
+
+    cfg = RobosuiteEnvConfig(task=task, episode_length=5)
+    features = env_to_policy_features(cfg)
+    assert {k: tuple(f.shape) for k, f in features.items() if k != "action"} == DATASET_KEYS[task]
+    assert tuple(features["action"].shape) == (4,)
+
+    vec = make_env(cfg, n_envs=1)["robosuite"][0]
+    try:
+        obs, _ = vec.reset(seed=[3])
+        batch = preprocess_observation(obs)
+        assert {k: tuple(v.shape[1:]) for k, v in batch.items()} == DATASET_KEYS[task]
+        assert batch["observation.images.agentview"].dtype == torch.float32
+        assert vec.call("_max_episode_steps")[0] == 5
+        assert "obstacle" in vec.call("task_description")[0] or task == "Lift"
+    finally:
+        vec.close()
+
+
+def test_bad_config_names_the_flag():
+    with pytest.raises(ValueError, match=r"--env.task='Stack'.*ObstacleReach"):
+        RobosuiteEnvConfig(task="Stack")
+    with pytest.raises(ValueError, match="--env.controller"):
+        RobosuiteEnvConfig(controller="JOINT_VELOCITY")
+
+
+def test_wrong_action_shape_names_the_controller(envs):
+    env = envs["ObstacleReach"]
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"OSC_POSITION controller expects \(4,\)"):
+        env.step(np.zeros(7))
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_steps_within_spaces(envs, task):
+    env = envs[task]
+    obs, info = env.reset(seed=0)
+    assert env.observation_space.contains(obs)
+    assert info == {"is_success": False, "collision": False, "n_collisions": 0}
+    for _ in range(3):
+        obs, reward, terminated, truncated, info = env.step(env.action_space.sample() * 0.2)
+    assert env.observation_space.contains(obs)
+    assert np.isfinite(reward) and not truncated
+    assert set(info) == {"is_success", "collision", "n_collisions"}
+    quat = obs["agent_pos"][3:7]
+    assert abs(np.linalg.norm(quat) - 1.0) < 1e-3
+    assert env.render().shape == (84, 84, 3)
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_frames_are_upright(task):
+    """Ours equal robosuite's own camera frame (documented upside down) flipped, not unflipped."""
+    env = make_robosuite_env(RobosuiteEnvConfig(task=task, render_quality="full"))
+    try:
+        obs, _ = env.reset(seed=1)
+        ours = obs["pixels"]["agentview"].astype(np.float32)
+        from robosuite.utils.binding_utils import MjRenderContextOffscreen
+
+        sim = env.unwrapped.robosuite_env.sim
+        context = MjRenderContextOffscreen(sim, device_id=-1)  # what robosuite's camera observables use
+        context.vopt.geomgroup[0] = 0  # robosuite's render_collision_mesh=False
+        native = sim.render(camera_name="agentview", width=84, height=84).astype(np.float32)
+        flipped_error = np.abs(ours - native[::-1]).mean()
+        unflipped_error = np.abs(ours - native).mean()
+        assert flipped_error < 8.0 and flipped_error < 0.5 * unflipped_error, (flipped_error, unflipped_error)
+    finally:
+        env.close()
+
+
+def test_obstacle_reach_scene_reads_upright(envs):
+    """Seen from agentview (beyond the table, looking back), the target lies below the obstacle."""
+    obs, _ = envs["ObstacleReach"].reset(seed=2)
+    img = obs["pixels"]["agentview"].astype(int)
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    green_rows = np.nonzero((g > 120) & (r < 100) & (b < 100))[0]
+    blue_rows = np.nonzero((b > r + 40) & (b > g + 40))[0]
+    assert len(green_rows) and len(blue_rows)
+    assert green_rows.mean() > blue_rows.mean()
+
+
+def _rollout(env, seed, actions):
+    obs, _ = env.reset(seed=seed)
+    trace = [np.concatenate([obs["agent_pos"], obs["environment_state"]])]
+    for action in actions:
+        obs, reward, *_ = env.step(action)
+        trace.append(np.concatenate([obs["agent_pos"], obs["environment_state"], [reward]]))
+    return trace, obs
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_deterministic_for_a_seed_and_resets_without_rebuilding(envs, task):
+    env = envs[task]
+    actions = np.random.default_rng(0).uniform(-1, 1, size=(6, 4)).astype(np.float32)
+    sim_before = env.unwrapped.robosuite_env.sim
+    first, first_obs = _rollout(env, 7, actions)
+    _rollout(env, 8, actions)  # something else in between
+    again, again_obs = _rollout(env, 7, actions)
+    for a, b in zip(first, again, strict=True):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(first_obs["pixels"]["agentview"], again_obs["pixels"]["agentview"])
+    other, _ = _rollout(env, 8, actions)
+    assert not np.array_equal(first[0], other[0]), "different seeds should give different layouts"
+    assert env.unwrapped.robosuite_env.sim is sim_before, "reset rebuilt the simulation (hard reset)"
+
+
+def test_obstacle_reach_layout_within_documented_ranges(envs):
+    env = envs["ObstacleReach"]
+    layout = env.unwrapped.robosuite_env.layout
+    for seed in range(5):
+        obs, _ = env.reset(seed=seed)
+        scene = env.unwrapped.scene_info()
+        gripper = obs["agent_pos"][:3]
+        for axis, (low, high) in enumerate((layout.start_x, layout.start_y, layout.start_z)):
+            assert low - 2e-3 <= gripper[axis] <= high + 2e-3  # IK reaches the sampled start
+        for axis, (low, high) in enumerate((layout.target_x, layout.target_y, layout.target_z)):
+            assert low <= scene["target_pos"][axis] <= high
+        np.testing.assert_allclose(obs["environment_state"][:3], scene["target_pos"], atol=1e-6)
+
+
+def _run_mode(env, seed, mode):
+    expert = make_expert("ObstacleReach", ExpertConfig(noise_std=0.0))
+    obs, _ = env.reset(seed=seed)
+    expert.reset(env.unwrapped.scene_info(), np.random.default_rng(seed), mode=mode)
+    steps = []
+    for _ in range(150):
+        obs, reward, terminated, truncated, info = env.step(expert.act(obs))
+        steps.append((reward, info, terminated))
+        if terminated:
+            break
+    return steps
+
+
+def test_straight_push_collides_and_clear_path_does_not():
+    env = make_robosuite_env(RobosuiteEnvConfig(task="ObstacleReach", obs_type="state"))
+    try:
+        weights = env.unwrapped.task_reward
+        hit = _run_mode(env, 0, "direct")
+        flags = [info["collision"] for _, info, _ in hit]
+        assert any(flags), "pushing straight through the obstacle reported no contact"
+        assert hit[-1][1]["n_collisions"] == sum(flags)
+        for reward, info, _ in hit:
+            expected = weights.success_reward * info["is_success"] - weights.time_penalty
+            expected -= weights.collision_penalty * info["collision"]
+            assert reward == pytest.approx(expected)
+
+        clear = _run_mode(env, 0, "over")
+        assert not any(info["collision"] for _, info, _ in clear)
+        reward, info, terminated = clear[-1]
+        assert info["is_success"] and terminated and info["n_collisions"] == 0
+        assert reward == pytest.approx(weights.success_reward - weights.time_penalty)
+    finally:
+        env.close()
