@@ -29,7 +29,11 @@ class PlanRecord:
     candidate_states: (B, N, H, state_dim) planned states ([observation.state, environment_state]).
     state_keys: (key, dim) of each block of `candidate_states`, in order.
     scores: (B, N) value / return estimates used for ranking, or None when the planner has none.
-    verdicts: per batch element, per candidate, the verdict of every filter that ran.
+    verdicts: [b][n] -> the verdict of every filter that checked candidate n ([] if unchecked:
+        no filters configured, or the latency budget ran out first).
+    status: per batch element, "no_filters", "feasible", "fallback:least_violating" or "fallback:hold".
+    over_budget: the latency budget ran out during this step.
+    resamples: how many fresh draws the "resample" fallback made (the record holds the last draw).
     chosen_index: (B,) the candidate that runs.
     executed_actions: (B, n_action_steps, action_dim) what is sent to the robot.
     timings_ms: {"encode": ..., "denoise": ..., "filter": ..., "total": ...}.
@@ -44,6 +48,9 @@ class PlanRecord:
     chosen_index: np.ndarray
     executed_actions: np.ndarray
     verdicts: list[list[list[CandidateVerdict]]] = field(default_factory=list)
+    status: list[str] = field(default_factory=list)
+    over_budget: bool = False
+    resamples: int = 0
     timings_ms: dict[str, float] = field(default_factory=dict)
 
     @property

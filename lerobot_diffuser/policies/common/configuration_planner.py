@@ -10,6 +10,8 @@ from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 from lerobot.utils.constants import OBS_STATE
 
+from lerobot_diffuser.feasibility.config import FeasibilityConfig
+
 RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
 
 
@@ -48,6 +50,7 @@ class PlannerConfig(DiffusionConfig):
     ddim_eta: float = 0.0
     sampling_temperature: float = 1.0
     num_candidates: int = 1
+    feasibility: FeasibilityConfig = field(default_factory=FeasibilityConfig)
     # Filled by validate_features: dataset labels used as conditions (see take_condition_feature).
     condition_features: dict[str, PolicyFeature] | None = None
 

@@ -57,6 +57,7 @@ class PlannerPolicy(PreTrainedPolicy):
             unit_features[goal_feature] = config.input_features[goal_feature]
         self.units = PhysicalUnits(unit_features, config.normalization_mapping, dataset_stats)
         self.last_plan: PlanRecord | None = None
+        self._collision_scene = None
         self._queues: dict[str, deque] = {}
         self.reset()
 
@@ -111,55 +112,105 @@ class PlannerPolicy(PreTrainedPolicy):
             start += dim
         return torch.cat(normalised, dim=-1)[:, self.config.goal_state_dims]
 
+    def set_collision_scene(self, scene) -> None:
+        """Attach the MuJoCo scene (`feasibility.collision.MujocoScene`) the collision filter checks
+        against; our evaluation attaches a fresh copy of the env's state before each plan."""
+        self._collision_scene = scene
+
+    def _filters(self):
+        from lerobot_diffuser.feasibility.collision import MujocoScene
+        from lerobot_diffuser.feasibility.selection import build_filters
+
+        feasibility = self.config.feasibility
+        if feasibility.collision and self._collision_scene is None and feasibility.collision_mjcf:
+            self._collision_scene = MujocoScene.from_mjcf(
+                feasibility.collision_mjcf,
+                feasibility.collision_moving_body,
+                feasibility.collision_obstacle_bodies,
+                feasibility.collision_eef_site,
+            )
+        action_min = self.units.stat(ACTION, "min").cpu().numpy()
+        action_max = self.units.stat(ACTION, "max").cpu().numpy()
+        return build_filters(feasibility, action_min, action_max, self._collision_scene)
+
     @torch.no_grad()
     def plan(self, batch: dict[str, Tensor], generator: torch.Generator | None = None, noise: Tensor | None = None) -> PlanRecord:
-        """Draw `num_candidates` plans in one batch, pick one, and record everything (physical units)."""
+        """Draw `num_candidates` plans in one batch, check them, pick one per batch element, and
+        record everything in physical units (`self.last_plan`)."""
+        from lerobot_diffuser.feasibility.filters import CandidateBatch
+        from lerobot_diffuser.feasibility.selection import select
+
+        feasibility = self.config.feasibility
         t_start = time.perf_counter()
+        deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3
         history = self._history_batch(batch)
         global_cond = self.model.encode(history)
+        goal = self._goal_in_trajectory_units(history)
         t_encoded = time.perf_counter()
-        candidates = self.model.plan(
-            history,
-            global_cond,
-            goal=self._goal_in_trajectory_units(history),
-            num_candidates=self.config.num_candidates,
-            generator=generator,
-            noise=noise,
-        )
-        t_denoised = time.perf_counter()
-        if candidates.scores is not None:
-            chosen = candidates.scores.argmax(dim=1)
-        else:
-            chosen = torch.zeros(candidates.actions.shape[0], dtype=torch.long, device=candidates.actions.device)
-        rows = torch.arange(chosen.shape[0], device=chosen.device)
+        filters = self._filters()
+        resamples, denoise_s, filter_s = 0, 0.0, 0.0
+        while True:
+            t0 = time.perf_counter()
+            candidates = self.model.plan(
+                history, global_cond, goal=goal, num_candidates=self.config.num_candidates, generator=generator, noise=noise
+            )
+            t1 = time.perf_counter()
+            physical = self._physical(candidates)
+            selection = select(CandidateBatch(*physical), self._numpy(candidates.scores), filters, feasibility, deadline)
+            t2 = time.perf_counter()
+            denoise_s, filter_s = denoise_s + t1 - t0, filter_s + t2 - t1
+            all_feasible = all(status in ("feasible", "no_filters") for status in selection.status)
+            if all_feasible or feasibility.fallback != "resample" or resamples >= feasibility.max_resamples:
+                break
+            resamples, noise = resamples + 1, None  # a fresh draw; the record keeps the last one
+
+        device = candidates.actions.device
+        chosen = torch.as_tensor(selection.chosen_index, device=device)
+        rows = torch.arange(chosen.shape[0], device=device)
         executed = candidates.actions[rows, chosen, : self.config.n_action_steps]
+        if selection.hold.any():
+            hold = self.units.normalize(ACTION, torch.as_tensor(feasibility.hold_action, dtype=executed.dtype, device=device))
+            executed = torch.where(torch.as_tensor(selection.hold, device=device)[:, None, None], hold, executed)
         t_end = time.perf_counter()
-        self.last_plan = self._record(history, candidates, chosen, executed)
+        self.last_plan = self._record(history, candidates, physical, selection, executed)
+        self.last_plan.resamples = resamples
         self.last_plan.timings_ms = {
             "encode": 1e3 * (t_encoded - t_start),
-            "denoise": 1e3 * (t_denoised - t_encoded),
-            "filter": 1e3 * (t_end - t_denoised),
+            "denoise": 1e3 * denoise_s,
+            "filter": 1e3 * filter_s,
             "total": 1e3 * (t_end - t_start),
         }
         self._executed_normalised = executed
         return self.last_plan
 
-    def _record(self, history, candidates: PlannedCandidates, chosen: Tensor, executed: Tensor) -> PlanRecord:
+    @staticmethod
+    def _numpy(tensor: Tensor | None):
+        return None if tensor is None else tensor.detach().float().cpu().numpy()
+
+    def _physical(self, candidates: PlannedCandidates):
+        """(actions, states, state_keys) of every candidate in the dataset's units."""
         blocks = split_state_blocks(self.config)
         state_parts, start = [], 0
         for key, dim in blocks:
             state_parts.append(self.units.unnormalize(key, candidates.states[..., start : start + dim]))
             start += dim
-        to_numpy = lambda tensor: tensor.detach().float().cpu().numpy()  # noqa: E731
+        actions = self._numpy(self.units.unnormalize(ACTION, candidates.actions))
+        return actions, self._numpy(torch.cat(state_parts, dim=-1)), blocks
+
+    def _record(self, history, candidates: PlannedCandidates, physical, selection, executed: Tensor) -> PlanRecord:
+        actions, states, blocks = physical
         return PlanRecord(
-            observation={key: to_numpy(self.units.unnormalize(key, history[key][:, -1])) for key, _ in blocks},
+            observation={key: self._numpy(self.units.unnormalize(key, history[key][:, -1])) for key, _ in blocks},
             conditioning=candidates.conditioning,
-            candidate_actions=to_numpy(self.units.unnormalize(ACTION, candidates.actions)),
-            candidate_states=to_numpy(torch.cat(state_parts, dim=-1)),
+            candidate_actions=actions,
+            candidate_states=states,
             state_keys=blocks,
-            scores=None if candidates.scores is None else to_numpy(candidates.scores),
-            chosen_index=to_numpy(chosen).astype(int),
-            executed_actions=to_numpy(self.units.unnormalize(ACTION, executed)),
+            scores=self._numpy(candidates.scores),
+            chosen_index=selection.chosen_index.astype(int),
+            executed_actions=self._numpy(self.units.unnormalize(ACTION, executed)),
+            verdicts=selection.verdicts,
+            status=selection.status,
+            over_budget=selection.over_budget,
         )
 
     @torch.no_grad()

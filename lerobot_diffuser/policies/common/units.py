@@ -39,6 +39,9 @@ class PhysicalUnits(nn.Module):
                 )
                 self.register_buffer(_buffer_name(key, stat), tensor)
 
+    def stat(self, key: str, stat: str) -> Tensor:
+        return getattr(self, _buffer_name(key, stat))
+
     def _step(self, key: str) -> NormalizerProcessorStep:
         stats = {key: {stat: getattr(self, _buffer_name(key, stat)) for stat in _STAT_NAMES}}
         mode = self.norm_map.get(self.features[key].type.value, NormalizationMode.IDENTITY)

@@ -40,8 +40,10 @@ class DecisionDiffuserConfig(PlannerConfig):
         inverse_dynamics_weight: weight of its loss next to the diffusion loss (default 1.0).
 
     Candidates:
-        num_candidates: plans drawn per planning step in one batch (default 1); the first runs
-            unless a feasibility filter or ranking says otherwise.
+        num_candidates: plans drawn per planning step in one batch (default 1); the first feasible
+            one runs.
+        feasibility: explicit checks that decide which candidate may run (`--policy.feasibility.*`,
+            see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
     prediction_type: str = "epsilon"

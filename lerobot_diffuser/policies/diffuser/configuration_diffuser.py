@@ -64,6 +64,10 @@ class DiffuserConfig(PlannerConfig):
         scale_grad_by_std: multiply the gradient by the posterior variance (paper: True).
         num_candidates: plans drawn per planning step in one batch; ranked by the value head when
             trained, otherwise candidate 0 runs (default 1).
+
+    Feasibility (`--policy.feasibility.*`, see lerobot_diffuser/feasibility/config.py): explicit
+        checks (action bounds, rate limits, workspace, collision, latency budget) that decide which
+        candidate may run, with a fallback when none may; off by default.
     """
 
     prediction_type: str = "sample"
