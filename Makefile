@@ -39,6 +39,8 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_planning.py
+	$(PY) benchmarks/bench_feasibility.py
+	$(PY) benchmarks/bench_label_returns.py
 
 clean-venv:
 	rm -rf $(VENV)
