@@ -9,3 +9,4 @@ from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser
     DecisionDiffuserConfig,
 )
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig  # noqa: F401
+from lerobot_diffuser import envs  # noqa: F401  (registers --env.type=robosuite)

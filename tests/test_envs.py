@@ -1,6 +1,10 @@
 """The robosuite tasks as LeRobot sees them: registration, stepping, upright frames, determinism,
 fast resets, success and per-step collision flags."""
 
+import json
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 import torch
@@ -63,6 +67,11 @@ def test_bad_config_names_the_flag():
         RobosuiteEnvConfig(controller="JOINT_VELOCITY")
 
 
+def test_unknown_camera_lists_the_available_ones():
+    with pytest.raises(ValueError, match=r"camera 'wristcam' does not exist.*agentview"):
+        make_robosuite_env(RobosuiteEnvConfig(camera_name="wristcam"))
+
+
 def test_wrong_action_shape_names_the_controller(envs):
     env = envs["ObstacleReach"]
     env.reset(seed=0)
@@ -86,24 +95,38 @@ def test_steps_within_spaces(envs, task):
     assert env.render().shape == (84, 84, 3)
 
 
-@pytest.mark.parametrize("task", TASKS)
-def test_frames_are_upright(task):
-    """Ours equal robosuite's own camera frame (documented upside down) flipped, not unflipped."""
-    env = make_robosuite_env(RobosuiteEnvConfig(task=task, render_quality="full"))
-    try:
-        obs, _ = env.reset(seed=1)
-        ours = obs["pixels"]["agentview"].astype(np.float32)
-        from robosuite.utils.binding_utils import MjRenderContextOffscreen
+_NATIVE_COMPARISON = """
+import json, numpy as np
+from robosuite.utils.binding_utils import MjRenderContextOffscreen
+from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
+env = make_robosuite_env(RobosuiteEnvConfig(task="ObstacleReach", render_quality="full"))
+obs, _ = env.reset(seed=1)
+ours = obs["pixels"]["agentview"].astype(np.float32)
+sim = env.unwrapped.robosuite_env.sim
+context = MjRenderContextOffscreen(sim, device_id=-1)  # what robosuite's camera observables use
+context.vopt.geomgroup[0] = 0  # robosuite's render_collision_mesh=False
+native = sim.render(camera_name="agentview", width=84, height=84).astype(np.float32)
+print(json.dumps([float(np.abs(ours - native[::-1]).mean()), float(np.abs(ours - native).mean())]))
+"""
 
-        sim = env.unwrapped.robosuite_env.sim
-        context = MjRenderContextOffscreen(sim, device_id=-1)  # what robosuite's camera observables use
-        context.vopt.geomgroup[0] = 0  # robosuite's render_collision_mesh=False
-        native = sim.render(camera_name="agentview", width=84, height=84).astype(np.float32)
-        flipped_error = np.abs(ours - native[::-1]).mean()
-        unflipped_error = np.abs(ours - native).mean()
-        assert flipped_error < 8.0 and flipped_error < 0.5 * unflipped_error, (flipped_error, unflipped_error)
-    finally:
-        env.close()
+
+def test_frames_are_robosuites_own_frames_flipped_upright():
+    """Ours equal robosuite's own camera frame (documented upside down) flipped, not unflipped.
+
+    In a subprocess: robosuite's render context and ours do not share one process's EGL state well.
+    """
+    result = subprocess.run([sys.executable, "-c", _NATIVE_COMPARISON], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    flipped_error, unflipped_error = json.loads(result.stdout.strip().splitlines()[-1])
+    assert flipped_error < 2.0 and unflipped_error > 20.0, (flipped_error, unflipped_error)
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_frames_show_the_table_at_the_bottom(envs, task):
+    obs, _ = envs[task].reset(seed=1)
+    brightness = obs["pixels"]["agentview"].astype(float).mean(axis=(1, 2))
+    assert brightness[-10:].mean() > 200  # the white table top, nearest the camera
+    assert brightness[:10].mean() < brightness[-10:].mean() - 40  # robot, floor and walls beyond
 
 
 def test_obstacle_reach_scene_reads_upright(envs):
@@ -140,6 +163,16 @@ def test_deterministic_for_a_seed_and_resets_without_rebuilding(envs, task):
     other, _ = _rollout(env, 8, actions)
     assert not np.array_equal(first[0], other[0]), "different seeds should give different layouts"
     assert env.unwrapped.robosuite_env.sim is sim_before, "reset rebuilt the simulation (hard reset)"
+
+    # A second env (another process, in practice) replays the same episode: nothing in the scene
+    # may come from an unseeded RNG at construction (robosuite draws Lift's cube size there).
+    fresh = make_robosuite_env(RobosuiteEnvConfig(task=task, obs_type="state"))
+    try:
+        replay, _ = _rollout(fresh, 7, actions)
+    finally:
+        fresh.close()
+    for a, b in zip(first, replay, strict=True):
+        np.testing.assert_array_equal(a, b)
 
 
 def test_obstacle_reach_layout_within_documented_ranges(envs):

@@ -18,7 +18,10 @@ from lerobot.policies.utils import populate_queues
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_diffuser.feasibility.collision import MujocoScene
+from lerobot_diffuser.feasibility.filters import CandidateBatch
 from lerobot_diffuser.feasibility.plan_record import PlanRecord
+from lerobot_diffuser.feasibility.selection import build_filters, select
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.units import PhysicalUnits
 
@@ -118,9 +121,6 @@ class PlannerPolicy(PreTrainedPolicy):
         self._collision_scene = scene
 
     def _filters(self):
-        from lerobot_diffuser.feasibility.collision import MujocoScene
-        from lerobot_diffuser.feasibility.selection import build_filters
-
         feasibility = self.config.feasibility
         if feasibility.collision and self._collision_scene is None and feasibility.collision_mjcf:
             self._collision_scene = MujocoScene.from_mjcf(
@@ -137,9 +137,6 @@ class PlannerPolicy(PreTrainedPolicy):
     def plan(self, batch: dict[str, Tensor], generator: torch.Generator | None = None, noise: Tensor | None = None) -> PlanRecord:
         """Draw `num_candidates` plans in one batch, check them, pick one per batch element, and
         record everything in physical units (`self.last_plan`)."""
-        from lerobot_diffuser.feasibility.filters import CandidateBatch
-        from lerobot_diffuser.feasibility.selection import select
-
         feasibility = self.config.feasibility
         t_start = time.perf_counter()
         deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3

@@ -1,0 +1,1 @@
+"""Scripted multimodal experts and `lerobot-diffuser-collect` (collection into LeRobotDataset v3)."""

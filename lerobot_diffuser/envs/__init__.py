@@ -1,0 +1,28 @@
+"""robosuite tasks for LeRobot: `--env.type=robosuite --env.task=Lift|ObstacleReach`.
+
+Importing this package registers the `robosuite` EnvConfig into LeRobot and the gymnasium ids
+`lerobot_diffuser/Lift-v0` and `lerobot_diffuser/ObstacleReach-v0`. robosuite and MuJoCo are
+imported only when an env is built (the gym entry point is a string), so LeRobot's plugin
+discovery stays cheap for commands that never touch these tasks.
+"""
+
+import gymnasium as gym
+
+from lerobot_diffuser.envs.configs import RobosuiteEnvConfig, gym_id
+from lerobot_diffuser.envs.spec import TASKS
+
+for _task in TASKS:
+    if gym_id(_task) not in gym.registry:
+        gym.register(
+            id=gym_id(_task),
+            entry_point="lerobot_diffuser.envs.robosuite_env:RobosuiteGymEnv",
+            kwargs={"task": _task},
+        )
+
+
+def make_robosuite_env(config: RobosuiteEnvConfig) -> gym.Env:
+    """One (non-vectorised) env exactly as `lerobot-eval` builds each of its sub-envs."""
+    return gym.make(config.gym_id, disable_env_checker=config.disable_env_checker, **config.gym_kwargs)
+
+
+__all__ = ["RobosuiteEnvConfig", "make_robosuite_env", "TASKS"]

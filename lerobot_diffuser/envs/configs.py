@@ -1,0 +1,123 @@
+"""`--env.type=robosuite`: LeRobot's EnvConfig for our robosuite tasks.
+
+    lerobot-eval --policy.path=CKPT --env.type=robosuite --env.task=ObstacleReach --eval.n_episodes=10
+    lerobot-train ... --env.type=robosuite --env.task=ObstacleReach --env_eval_freq=5000
+
+`make_env` builds it through the gymnasium registry (`lerobot_diffuser/<task>-v0`, registered on
+import of `lerobot_diffuser.envs`) with `gym_kwargs`, so gymnasium's TimeLimit supplies the
+`_max_episode_steps` that `lerobot-eval` reads.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from lerobot.configs import FeatureType, PolicyFeature
+from lerobot.envs.configs import EnvConfig
+from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_IMAGES, OBS_STATE
+
+from lerobot_diffuser.envs.spec import ACTION_NAMES, ENV_STATE_NAMES, OBS_TYPES, RENDER_QUALITIES, STATE_NAMES, TASKS
+
+GYM_NAMESPACE = "lerobot_diffuser"
+
+
+def gym_id(task: str) -> str:
+    return f"{GYM_NAMESPACE}/{task}-v0"
+
+
+@EnvConfig.register_subclass("robosuite")
+@dataclass
+class RobosuiteEnvConfig(EnvConfig):
+    """robosuite tasks (Panda, MuJoCo, rendered headless with MUJOCO_GL=egl).
+
+    task: "ObstacleReach" (reach a target behind an obstacle; see envs/obstacle_reach.py) or
+        "Lift" (robosuite's cube lift).
+    fps: control frequency in Hz (robosuite's control_freq); also the dataset fps.
+    episode_length: steps before truncation (gymnasium TimeLimit).
+    obs_type: "pixels_agent_pos" (cameras + state) or "state" (no rendering at all).
+    camera_name: comma-separated robosuite camera names, each becomes observation.images.<name>.
+    observation_height / observation_width: camera frame size in pixels.
+    render_quality: "fast" (robot drawn with its collision meshes; no shadows, reflections or
+        multisampling: ~3-4 ms a frame on CPU OpenGL instead of ~25-50, see envs/camera.py) or
+        "full" (robosuite's look).
+    controller: "OSC_POSITION" (action (4,): dx, dy, dz, gripper) or "OSC_POSE" (action (7,)).
+    terminate_on_success: end the episode on the first successful step.
+    success_reward / time_penalty / collision_penalty: reward weights (see envs/reward.py):
+        r = success_reward * success - time_penalty - collision_penalty * collision.
+    """
+
+    task: str | None = "ObstacleReach"
+    fps: int = 20
+    episode_length: int = 200
+    obs_type: str = "pixels_agent_pos"
+    camera_name: str = "agentview"
+    observation_height: int = 84
+    observation_width: int = 84
+    render_quality: str = "fast"
+    controller: str = "OSC_POSITION"
+    terminate_on_success: bool = True
+    success_reward: float = 1.0
+    time_penalty: float = 0.01
+    collision_penalty: float = 0.1
+    features: dict[str, PolicyFeature] = field(default_factory=dict)
+    features_map: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self):
+        for name, value, choices in (
+            ("--env.task", self.task, TASKS),
+            ("--env.obs_type", self.obs_type, OBS_TYPES),
+            ("--env.render_quality", self.render_quality, RENDER_QUALITIES),
+            ("--env.controller", self.controller, tuple(ACTION_NAMES)),
+        ):
+            if value not in choices:
+                raise ValueError(f"{name}={value!r} is not supported; expected one of {', '.join(choices)}.")
+        if self.episode_length < 1:
+            raise ValueError(f"--env.episode_length={self.episode_length} must be at least 1.")
+        self.features = {
+            ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(len(ACTION_NAMES[self.controller]),)),
+            "agent_pos": PolicyFeature(type=FeatureType.STATE, shape=(len(STATE_NAMES),)),
+            "environment_state": PolicyFeature(type=FeatureType.ENV, shape=(len(ENV_STATE_NAMES[self.task]),)),
+        }
+        self.features_map = {ACTION: ACTION, "agent_pos": OBS_STATE, "environment_state": OBS_ENV_STATE}
+        if self.obs_type == "pixels_agent_pos":
+            for cam in self.cameras:
+                key = f"pixels/{cam}"
+                self.features[key] = PolicyFeature(
+                    type=FeatureType.VISUAL, shape=(self.observation_height, self.observation_width, 3)
+                )
+                self.features_map[key] = f"{OBS_IMAGES}.{cam}"
+
+    @property
+    def cameras(self) -> list[str]:
+        return [c.strip() for c in self.camera_name.split(",") if c.strip()]
+
+    @property
+    def package_name(self) -> str:
+        return "lerobot_diffuser.envs"
+
+    @property
+    def gym_id(self) -> str:
+        return gym_id(self.task)
+
+    @property
+    def task_reward_weights(self) -> dict[str, float]:
+        return {
+            "success_reward": self.success_reward,
+            "time_penalty": self.time_penalty,
+            "collision_penalty": self.collision_penalty,
+        }
+
+    @property
+    def gym_kwargs(self) -> dict:
+        return {
+            "obs_type": self.obs_type,
+            "camera_name": self.camera_name,
+            "observation_height": self.observation_height,
+            "observation_width": self.observation_width,
+            "render_quality": self.render_quality,
+            "controller": self.controller,
+            "control_freq": self.fps,
+            "terminate_on_success": self.terminate_on_success,
+            "max_episode_steps": self.episode_length,
+            **self.task_reward_weights,
+        }

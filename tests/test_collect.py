@@ -1,0 +1,229 @@
+"""What a user does with lerobot-diffuser-collect: collect, load, visualise, resume, refuse to
+clobber, then lerobot-train a planner on it and lerobot-eval it in the same simulator."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cli_helpers import TINY_POLICY_FLAGS, run_cli
+from lerobot_diffuser.data.collect import CollectConfig, collect
+from lerobot_diffuser.data.experts import DEFAULT_PROPORTIONS, ExpertConfig, make_expert
+from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
+
+HAS_DIFFUSER = (Path(__file__).parents[1] / "lerobot_diffuser/policies/diffuser/modeling_diffuser.py").exists()
+REPO_ID = "local/obstacle_reach"
+EXPECTED_FEATURES = {
+    "observation.images.agentview": ("image", (84, 84, 3)),
+    "observation.state": ("float32", (8,)),
+    "observation.environment_state": ("float32", (6,)),
+    "action": ("float32", (4,)),
+    "next.reward": ("float32", (1,)),
+    "next.done": ("bool", (1,)),
+    "next.success": ("bool", (1,)),
+    "next.collision": ("bool", (1,)),
+}
+
+
+@pytest.fixture(scope="module")
+def obstacle_reach_dataset(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("collect") / "obstacle_reach"
+    run_cli(
+        "lerobot-diffuser-collect",
+        "--env.type=robosuite",
+        "--env.task=ObstacleReach",
+        "--env.episode_length=40",
+        "--episodes=2",
+        f"--repo_id={REPO_ID}",
+        f"--root={root}",
+        "--seed=0",
+    )
+    return root
+
+
+def _frames(root: Path) -> pd.DataFrame:
+    return pd.concat([pd.read_parquet(p) for p in sorted((root / "data").rglob("*.parquet"))], ignore_index=True)
+
+
+def test_collection_is_a_lerobot_dataset(obstacle_reach_dataset):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    dataset = LeRobotDataset(REPO_ID, root=obstacle_reach_dataset)
+    assert dataset.num_episodes == 2
+    features = {k: (v["dtype"], tuple(v["shape"])) for k, v in dataset.meta.features.items()}
+    assert {k: features[k] for k in EXPECTED_FEATURES} == EXPECTED_FEATURES
+    item = dataset[0]
+    assert tuple(item["observation.images.agentview"].shape) == (3, 84, 84)
+    assert "obstacle" in item["task"]
+
+    frames = _frames(obstacle_reach_dataset)
+    records = [json.loads(line) for line in (obstacle_reach_dataset / "meta/collection_episodes.jsonl").open()]
+    assert [r["episode_index"] for r in records] == [0, 1]
+    assert len(frames) == dataset.num_frames == sum(r["length"] for r in records)
+    for record in records:
+        episode = frames[frames["episode_index"] == record["episode_index"]]
+        done = np.stack(episode["next.done"]).ravel()
+        assert done[-1] and not done[:-1].any()
+        assert np.stack(episode["next.collision"]).sum() == record["n_collisions"]
+        assert np.stack(episode["next.success"]).ravel()[-1] == record["success"]
+        assert np.stack(episode["next.reward"]).sum() == pytest.approx(record["return"], abs=1e-4)
+        assert record["mode"] in DEFAULT_PROPORTIONS["ObstacleReach"]
+
+    card = (obstacle_reach_dataset / "README.md").read_text()
+    assert card.startswith("---") and "license: apache-2.0" in card and "- LeRobot" in card
+    assert "lerobot-diffuser-collect --env.type=robosuite --env.task=ObstacleReach --episodes=2" in card
+    assert "--env.episode_length=40" in card and "| graze | 0.15 |" in card
+
+
+def test_lerobot_dataset_viz_writes_an_rrd(obstacle_reach_dataset, tmp_path):
+    run_cli(
+        "lerobot-dataset-viz",
+        "--repo-id", REPO_ID,
+        "--root", str(obstacle_reach_dataset),
+        "--episode-index", "0",
+        "--save", "1",
+        "--output-dir", str(tmp_path),
+        "--num-workers", "0",
+    )
+    rrd = list(tmp_path.glob("*.rrd"))
+    assert rrd and rrd[0].stat().st_size > 10_000
+
+
+def _state_only(root: Path, episodes: int, **overrides) -> CollectConfig:
+    env = RobosuiteEnvConfig(task="ObstacleReach", obs_type="state", episode_length=6)
+    return CollectConfig(env=env, episodes=episodes, repo_id="local/tiny", root=root, **overrides)
+
+
+class _CtrlCAfter:
+    """Stands in for the dataset during one episode and presses Ctrl-C after `frames` frames."""
+
+    def __init__(self, dataset, frames: int):
+        self.dataset, self.frames = dataset, frames
+
+    def add_frame(self, frame):
+        if self.frames == 0:
+            raise KeyboardInterrupt
+        self.frames -= 1
+        self.dataset.add_frame(frame)
+
+
+def test_ctrl_c_then_resume_equals_an_uninterrupted_run_and_nothing_is_clobbered(tmp_path, monkeypatch):
+    import lerobot_diffuser.data.collect as collect_module
+
+    interrupted, straight = tmp_path / "interrupted", tmp_path / "straight"
+    real_run_episode = collect_module.run_episode
+
+    def ctrl_c_in_second_episode(env, expert, dataset, seed, rng):
+        return real_run_episode(env, expert, _CtrlCAfter(dataset, 3) if seed == 1 else dataset, seed, rng)
+
+    monkeypatch.setattr(collect_module, "run_episode", ctrl_c_in_second_episode)
+    with pytest.raises(SystemExit, match=r"holds 1 complete episodes.*--resume=true"):
+        collect(_state_only(interrupted, 3))
+    monkeypatch.setattr(collect_module, "run_episode", real_run_episode)
+    assert len(_frames(interrupted)) == 6  # the half-recorded episode was dropped
+
+    with pytest.raises(FileExistsError, match=r"--overwrite=true.*--resume=true"):
+        collect(_state_only(interrupted, 2))
+    with pytest.raises(ValueError, match=r"\['seed'\]"):
+        collect(_state_only(interrupted, 2, resume=True, seed=5))
+    collect(_state_only(interrupted, 2, resume=True))
+    collect(_state_only(straight, 2))
+
+    a, b = _frames(interrupted), _frames(straight)
+    assert len(a) == len(b) == 12
+    for key in ("observation.state", "observation.environment_state", "action", "next.reward", "episode_index"):
+        np.testing.assert_array_equal(np.stack(a[key]), np.stack(b[key]))
+
+    collect(_state_only(straight, 1, overwrite=True))
+    assert len(_frames(straight)) == 6
+    (tmp_path / "not_a_dataset").mkdir()
+    (tmp_path / "not_a_dataset" / "notes.txt").write_text("mine")
+    with pytest.raises(FileExistsError, match="not a LeRobot dataset"):
+        collect(_state_only(tmp_path / "not_a_dataset", 1, overwrite=True))
+
+
+def test_bad_input_names_the_flag_and_the_choices():
+    with pytest.raises(ValueError, match=r"sideways.*valid modes: \['around_left'"):
+        CollectConfig(expert=ExpertConfig(proportions={"sideways": 1.0}))
+    from lerobot.envs.configs import PushtEnv
+
+    with pytest.raises(ValueError, match="--env.type='pusht' has no scripted expert"):
+        CollectConfig(env=PushtEnv())
+    with pytest.raises(ValueError, match="--expert.noise_std"):
+        ExpertConfig(noise_std=-1.0)
+
+
+@pytest.mark.parametrize("task", ["ObstacleReach", "Lift"])
+def test_expert_succeeds_on_most_seeds(task):
+    env = make_robosuite_env(RobosuiteEnvConfig(task=task, obs_type="state", episode_length=120))
+    expert = make_expert(task, ExpertConfig())
+    successes, modes = [], set()
+    try:
+        for seed in range(4):
+            obs, _ = env.reset(seed=seed)
+            modes.add(expert.reset(env.unwrapped.scene_info(), np.random.default_rng([seed, 1])))
+            while True:
+                obs, _, terminated, truncated, info = env.step(expert.act(obs))
+                if terminated or truncated:
+                    break
+            successes.append(info["is_success"])
+    finally:
+        env.close()
+    assert sum(successes) >= 3, successes
+    assert len(modes) >= 2, "the expert should not demonstrate one mode only"
+
+
+@pytest.mark.parametrize("task", ["ObstacleReach", "Lift"])
+def test_modes_follow_the_documented_proportions(task):
+    env = make_robosuite_env(RobosuiteEnvConfig(task=task, obs_type="state"))
+    try:
+        env.reset(seed=0)
+        scene = env.unwrapped.scene_info()
+    finally:
+        env.close()
+    expert = make_expert(task, ExpertConfig())
+    rng = np.random.default_rng(0)
+    draws = [expert.reset(scene, rng) for _ in range(4000)]
+    for mode, proportion in DEFAULT_PROPORTIONS[task].items():
+        assert abs(draws.count(mode) / len(draws) - proportion) < 0.025, mode
+
+
+@pytest.mark.skipif(not HAS_DIFFUSER, reason="lerobot_diffuser/policies/diffuser/modeling_diffuser.py not written yet")
+def test_lerobot_train_diffuser_then_lerobot_eval_obstacle_reach(obstacle_reach_dataset, tmp_path):
+    out = tmp_path / "train"
+    run_cli(
+        "lerobot-train",
+        "--policy.type=diffuser",
+        f"--dataset.repo_id={REPO_ID}",
+        f"--dataset.root={obstacle_reach_dataset}",
+        "--policy.push_to_hub=false",
+        "--policy.device=cpu",
+        "--steps=2",
+        "--batch_size=2",
+        "--num_workers=0",
+        "--save_freq=2",
+        "--wandb.enable=false",
+        f"--output_dir={out}",
+        *TINY_POLICY_FLAGS,
+    )
+    checkpoint = out / "checkpoints" / "last" / "pretrained_model"
+    config = json.loads((checkpoint / "config.json").read_text())
+    assert "observation.images.agentview" in config["input_features"]
+
+    eval_dir = tmp_path / "eval"
+    run_cli(
+        "lerobot-eval",
+        f"--policy.path={checkpoint}",
+        "--env.type=robosuite",
+        "--env.task=ObstacleReach",
+        "--env.episode_length=12",
+        "--eval.n_episodes=1",
+        "--eval.batch_size=1",
+        "--policy.device=cpu",
+        f"--output_dir={eval_dir}",
+    )
+    info = json.loads((eval_dir / "eval_info.json").read_text())
+    assert info["overall"]["n_episodes"] == 1
+    assert list((eval_dir / "videos").rglob("*.mp4"))
