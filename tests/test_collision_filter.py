@@ -57,3 +57,46 @@ def test_scene_without_collidable_geoms_is_a_clear_error(obstacle_reach):
     visual_only = [g for g in range(model.ngeom) if model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0][:1]
     with pytest.raises(ValueError, match="visual only"):
         MujocoScene(model, data, visual_only, visual_only, np.zeros(3))
+
+
+def test_closed_loop_planning_with_the_collision_filter_on_the_live_scene(tmp_path):
+    """A planner in the ObstacleReach loop: before each plan the filter gets a copy of the env's
+    scene; every candidate gets a collision verdict and the loop keeps running whatever they say."""
+    import torch
+    from lerobot.datasets import LeRobotDatasetMetadata
+    from lerobot.envs.utils import preprocess_observation
+    from lerobot.policies.factory import make_policy, make_pre_post_processors
+
+    from lerobot_diffuser.data.collect import CollectConfig, collect
+    from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
+    from lerobot_diffuser.feasibility.config import FeasibilityConfig
+    from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
+
+    env_config = RobosuiteEnvConfig(task="ObstacleReach", obs_type="state", episode_length=20)
+    collect(CollectConfig(env=env_config, episodes=2, repo_id="local/reach_state", root=tmp_path / "data"))
+    meta = LeRobotDatasetMetadata("local/reach_state", root=tmp_path / "data")
+    config = DiffuserConfig(
+        device="cpu", down_dims=(16, 32), horizon=8, n_action_steps=4, num_candidates=6,
+        feasibility=FeasibilityConfig(collision=True, fallback="least_violating"),
+    )
+    policy = make_policy(config, ds_meta=meta).eval()
+    preprocessor, postprocessor = make_pre_post_processors(config, dataset_stats=meta.stats)
+
+    env = make_robosuite_env(env_config)
+    observation, _ = env.reset(seed=5)
+    records = []
+    for _ in range(8):
+        policy.set_collision_scene(MujocoScene.from_robosuite_env(env.unwrapped))
+        qpos_before = env.unwrapped.robosuite_env.sim.data.qpos.copy()
+        batch = preprocessor({**preprocess_observation(observation), "task": ["reach"]})
+        action = postprocessor(policy.select_action(batch))
+        assert np.array_equal(env.unwrapped.robosuite_env.sim.data.qpos, qpos_before)  # planning moved nothing
+        if not records or policy.last_plan is not records[-1]:
+            records.append(policy.last_plan)
+        observation, *_ = env.step(action[0].numpy())
+    env.close()
+    assert len(records) == 2
+    for record in records:
+        assert all(verdicts[0].filter_name == "collision" for verdicts in record.verdicts[0])
+        assert record.status[0] in ("feasible", "fallback:least_violating")
+        assert record.timings_ms["filter"] > 0
