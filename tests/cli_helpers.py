@@ -25,10 +25,13 @@ def run_cli(command: str, *args: str, timeout: int = 600) -> subprocess.Complete
     return result
 
 
-def train_args(policy_type: str, dataset_root: Path, output_dir: Path, steps: int = 4, *extra: str) -> list[str]:
+def train_args(
+    policy_type: str, dataset_root: Path, output_dir: Path, steps: int = 4, *extra: str, repo_id: str = "local/pusht_scripted"
+) -> list[str]:
+    """lerobot-train flags for a few CPU steps of a tiny planner."""
     return [
         f"--policy.type={policy_type}",
-        "--dataset.repo_id=local/pusht_scripted",
+        f"--dataset.repo_id={repo_id}",
         f"--dataset.root={dataset_root}",
         "--policy.push_to_hub=false",
         "--policy.device=cpu",
@@ -41,4 +44,17 @@ def train_args(policy_type: str, dataset_root: Path, output_dir: Path, steps: in
         f"--output_dir={output_dir}",
         *TINY_POLICY_FLAGS,
         *extra,
+    ]
+
+
+def eval_args(checkpoint: Path, output_dir: Path, *env_flags: str) -> list[str]:
+    """lerobot-eval flags for one short episode on the CPU."""
+    return [
+        f"--policy.path={checkpoint}",
+        *env_flags,
+        "--env.episode_length=12",
+        "--eval.n_episodes=1",
+        "--eval.batch_size=1",
+        "--policy.device=cpu",
+        f"--output_dir={output_dir}",
     ]

@@ -8,12 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cli_helpers import TINY_POLICY_FLAGS, run_cli
+from cli_helpers import eval_args, run_cli, train_args
 from lerobot_diffuser.data.collect import CollectConfig, collect
 from lerobot_diffuser.data.experts import DEFAULT_PROPORTIONS, ExpertConfig, make_expert
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 
-HAS_DIFFUSER = (Path(__file__).parents[1] / "lerobot_diffuser/policies/diffuser/modeling_diffuser.py").exists()
 REPO_ID = "local/obstacle_reach"
 EXPECTED_FEATURES = {
     "observation.images.agentview": ("image", (84, 84, 3)),
@@ -190,40 +189,15 @@ def test_modes_follow_the_documented_proportions(task):
         assert abs(draws.count(mode) / len(draws) - proportion) < 0.025, mode
 
 
-@pytest.mark.skipif(not HAS_DIFFUSER, reason="lerobot_diffuser/policies/diffuser/modeling_diffuser.py not written yet")
 def test_lerobot_train_diffuser_then_lerobot_eval_obstacle_reach(obstacle_reach_dataset, tmp_path):
     out = tmp_path / "train"
-    run_cli(
-        "lerobot-train",
-        "--policy.type=diffuser",
-        f"--dataset.repo_id={REPO_ID}",
-        f"--dataset.root={obstacle_reach_dataset}",
-        "--policy.push_to_hub=false",
-        "--policy.device=cpu",
-        "--steps=2",
-        "--batch_size=2",
-        "--num_workers=0",
-        "--save_freq=2",
-        "--wandb.enable=false",
-        f"--output_dir={out}",
-        *TINY_POLICY_FLAGS,
-    )
+    run_cli("lerobot-train", *train_args("diffuser", obstacle_reach_dataset, out, 2, repo_id=REPO_ID))
     checkpoint = out / "checkpoints" / "last" / "pretrained_model"
     config = json.loads((checkpoint / "config.json").read_text())
     assert "observation.images.agentview" in config["input_features"]
 
     eval_dir = tmp_path / "eval"
-    run_cli(
-        "lerobot-eval",
-        f"--policy.path={checkpoint}",
-        "--env.type=robosuite",
-        "--env.task=ObstacleReach",
-        "--env.episode_length=12",
-        "--eval.n_episodes=1",
-        "--eval.batch_size=1",
-        "--policy.device=cpu",
-        f"--output_dir={eval_dir}",
-    )
+    run_cli("lerobot-eval", *eval_args(checkpoint, eval_dir, "--env.type=robosuite", "--env.task=ObstacleReach"))
     info = json.loads((eval_dir / "eval_info.json").read_text())
     assert info["overall"]["n_episodes"] == 1
     assert list((eval_dir / "videos").rglob("*.mp4"))

@@ -62,7 +62,6 @@ def test_scene_without_collidable_geoms_is_a_clear_error(obstacle_reach):
 def test_closed_loop_planning_with_the_collision_filter_on_the_live_scene(tmp_path):
     """A planner in the ObstacleReach loop: before each plan the filter gets a copy of the env's
     scene; every candidate gets a collision verdict and the loop keeps running whatever they say."""
-    import torch
     from lerobot.datasets import LeRobotDatasetMetadata
     from lerobot.envs.utils import preprocess_observation
     from lerobot.policies.factory import make_policy, make_pre_post_processors

@@ -27,8 +27,6 @@ from lerobot_diffuser.returns.specs import (
     SparseSuccessReward,
 )
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-DD_MODELING = REPO_ROOT / "lerobot_diffuser/policies/decision_diffuser/modeling_decision_diffuser.py"
 COLLISION = "next.collision"
 SCALAR = {"dtype": "float32", "shape": (1,), "names": None}
 
@@ -300,28 +298,13 @@ def test_command_line_flags(source, tmp_path, monkeypatch, capsys):
     assert not (tmp_path / "out2").exists()
 
 
-@pytest.mark.skipif(not DD_MODELING.exists(), reason="decision_diffuser policy not written yet")
 def test_decision_diffuser_trains_on_the_output_through_lerobot_train(tmp_path):
-    from cli_helpers import TINY_POLICY_FLAGS, run_cli
+    from cli_helpers import run_cli, train_args
 
     rng = np.random.default_rng(0)
     source = make_dataset(tmp_path / "source", [rng.normal(size=12).tolist() for _ in range(3)])
     label(source, tmp_path / "labelled", DatasetReward())
-    run_cli(
-        "lerobot-train",
-        "--policy.type=decision_diffuser",
-        "--dataset.repo_id=local/labelled",
-        f"--dataset.root={tmp_path / 'labelled'}",
-        "--policy.push_to_hub=false",
-        "--policy.device=cpu",
-        "--steps=2",
-        "--batch_size=2",
-        "--num_workers=0",
-        "--save_freq=2",
-        "--wandb.enable=false",
-        f"--output_dir={tmp_path / 'train'}",
-        *TINY_POLICY_FLAGS,
-    )
+    run_cli("lerobot-train", *train_args("decision_diffuser", tmp_path / "labelled", tmp_path / "train", 2, repo_id="local/labelled"))
     # the checkpoint knows what its target_return means: the spec and scale of meta/returns.json
     config = json.loads((tmp_path / "train/checkpoints/last/pretrained_model/config.json").read_text())
     metadata = load_return_metadata(tmp_path / "labelled")

@@ -4,7 +4,7 @@ import json
 import pytest
 from safetensors.torch import load_file
 
-from cli_helpers import run_cli, train_args
+from cli_helpers import eval_args, run_cli, train_args
 
 CASES = [
     ("diffuser", "pusht_image_dataset", "pixels_agent_pos"),
@@ -47,17 +47,7 @@ def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, 
 
     # A real closed-loop rollout in LeRobot's pusht simulator.
     eval_dir = tmp_path / "eval"
-    run_cli(
-        "lerobot-eval",
-        f"--policy.path={checkpoint}",
-        "--env.type=pusht",
-        f"--env.obs_type={obs_type}",
-        "--env.episode_length=12",
-        "--eval.n_episodes=1",
-        "--eval.batch_size=1",
-        "--policy.device=cpu",
-        f"--output_dir={eval_dir}",
-    )
+    run_cli("lerobot-eval", *eval_args(checkpoint, eval_dir, "--env.type=pusht", f"--env.obs_type={obs_type}"))
     info = json.loads((eval_dir / "eval_info.json").read_text())
     assert info["overall"]["n_episodes"] == 1
 
