@@ -18,12 +18,15 @@ CASES = [
 def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, tmp_path):
     dataset_root = request.getfixturevalue(dataset_fixture)
     out = tmp_path / "train"
-    run_cli("lerobot-train", *train_args(policy_type, dataset_root, out, 2))
+    # Candidates and a feasibility filter from the command line, saved with the checkpoint and used by lerobot-eval.
+    feasibility = ["--policy.num_candidates=2", "--policy.feasibility.max_state_velocity=1000000"]
+    run_cli("lerobot-train", *train_args(policy_type, dataset_root, out, 2, *feasibility))
 
     checkpoint = out / "checkpoints" / "last" / "pretrained_model"
     config = json.loads((checkpoint / "config.json").read_text())
     assert config["type"] == policy_type
     assert (checkpoint / "model.safetensors").exists()
+    assert config["num_candidates"] == 2 and config["feasibility"]["max_state_velocity"] == 1e6
     assert (checkpoint / "policy_preprocessor.json").exists()
     # The returns-to-go label is a condition, never an observation that the processor normalises.
     assert "observation.return_to_go" not in config["input_features"]
