@@ -99,3 +99,10 @@ def test_closed_loop_planning_with_the_collision_filter_on_the_live_scene(tmp_pa
         assert all(verdicts[0].filter_name == "collision" for verdicts in record.verdicts[0])
         assert record.status[0] in ("feasible", "fallback:least_violating")
         assert record.timings_ms["filter"] > 0
+
+
+def test_without_a_scene_the_collision_filter_says_it_checked_nothing(obstacle_reach):
+    env, observation = obstacle_reach
+    result = Collision(None).check(_paths(observation, env.scene_info()))
+    assert result.feasible.all()
+    assert all(reason.startswith("unchecked: no collision scene") for reason in result.reasons.ravel())

@@ -181,3 +181,18 @@ def test_train_value_without_returns_is_rejected():
     config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
     with pytest.raises(ValueError, match="lerobot-diffuser-label-returns"):
         config.validate_features()
+
+
+@pytest.mark.parametrize("solver", ["DDPM", "DDIM"])
+def test_solver_and_temperature_are_flags_not_code_paths(solver, pusht_state_dataset):
+    policy, batch, *_ = policy_and_batch(
+        "decision_diffuser", pusht_state_dataset, noise_scheduler_type=solver, num_inference_steps=10,
+        sampling_temperature=0.5, ddim_eta=0.5, num_candidates=3,
+    )
+    policy.eval()
+    torch.manual_seed(0)
+    chunk = policy.predict_action_chunk(_observation(batch))
+    assert chunk.shape == (8, 4, 2) and torch.isfinite(chunk).all()
+    assert type(policy.model.noise_scheduler).__name__ == f"{solver}Scheduler"
+    states = policy.last_plan.candidate_states
+    assert not np.allclose(states[:, 0], states[:, 1])  # stochastic candidates differ

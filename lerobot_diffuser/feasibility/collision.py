@@ -162,8 +162,9 @@ class Collision(FeasibilityFilter):
 
     def check(self, candidates: CandidateBatch) -> FilterResult:
         shape = candidates.shape
-        if self.scene is None:  # nothing to check against: say so in every verdict, reject nothing
-            return FilterResult(np.ones(shape, bool), np.zeros(shape), np.full(shape, "", dtype=object))
+        if self.scene is None:  # nothing to check against: reject nothing, and say so in every verdict
+            unchecked = "unchecked: no collision scene (set_collision_scene or --policy.feasibility.collision_mjcf)"
+            return FilterResult(np.ones(shape, bool), np.zeros(shape), np.full(shape, unchecked, dtype=object))
         path = candidates.states[..., self.position_dims].astype(np.float64)  # (B, N, H, 3)
         step = np.linalg.norm(np.diff(path, axis=2), axis=-1).max()
         per_segment = max(1, int(np.ceil(step / self.max_segment)))

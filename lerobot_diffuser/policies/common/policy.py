@@ -117,7 +117,8 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def set_collision_scene(self, scene) -> None:
         """Attach the MuJoCo scene (`feasibility.collision.MujocoScene`) the collision filter checks
-        against; our evaluation attaches a fresh copy of the env's state before each plan."""
+        against, e.g. `MujocoScene.from_robosuite_env(env)` (a private copy of the live state) before
+        each step that may plan."""
         self._collision_scene = scene
 
     def _filters(self):
