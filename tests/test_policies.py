@@ -175,6 +175,16 @@ def test_missing_or_mismatched_features_are_rejected(features, message):
         config.validate_features()
 
 
+def test_feasibility_dims_outside_the_planned_state_are_rejected():
+    from lerobot_diffuser.feasibility.config import FeasibilityConfig
+
+    config = make_config("diffuser", feasibility=FeasibilityConfig(max_state_velocity=0.1))  # dims [0, 1, 2]
+    config.input_features = {OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(2,))}
+    config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
+    with pytest.raises(ValueError, match=r"rate_state_dims=\[0, 1, 2\] indexes the planned state, which has 2 dims"):
+        config.validate_features()
+
+
 def test_train_value_without_returns_is_rejected():
     config = dataclasses.replace(make_config("diffuser"), train_value=True)
     config.input_features = {OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(2,))}

@@ -19,7 +19,11 @@ def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, 
     dataset_root = request.getfixturevalue(dataset_fixture)
     out = tmp_path / "train"
     # Candidates and a feasibility filter from the command line, saved with the checkpoint and used by lerobot-eval.
-    feasibility = ["--policy.num_candidates=2", "--policy.feasibility.max_state_velocity=1000000"]
+    feasibility = [
+        "--policy.num_candidates=2",
+        "--policy.feasibility.max_state_velocity=1000000",
+        "--policy.feasibility.rate_state_dims=[0,1]",  # pusht's agent position
+    ]
     run_cli("lerobot-train", *train_args(policy_type, dataset_root, out, 2, *feasibility))
 
     checkpoint = out / "checkpoints" / "last" / "pretrained_model"

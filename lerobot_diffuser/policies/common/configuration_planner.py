@@ -90,6 +90,7 @@ class PlannerConfig(DiffusionConfig):
             )
         if self.action_feature is None:
             raise ValueError(f"The {self.type} policy needs an `action` output feature; none was found.")
+        self._validate_feasibility_dims()
         for key, image_ft in self.image_features.items():
             if self.crop_shape is not None and self.resize_shape is None and (
                 self.crop_shape[0] > image_ft.shape[1] or self.crop_shape[1] > image_ft.shape[2]
@@ -98,6 +99,31 @@ class PlannerConfig(DiffusionConfig):
                     f"`crop_shape` {tuple(self.crop_shape)} does not fit in camera `{key}` of shape "
                     f"{tuple(image_ft.shape)} (C, H, W). Set --policy.crop_shape=null or a smaller crop."
                 )
+
+    def _validate_feasibility_dims(self) -> None:
+        """Filters index the planned state and the action: reject indices they do not have."""
+        fz, state_dim, action_dim = self.feasibility, self.state_dim, self.action_feature.shape[0]
+        layout = ", ".join(f"{key} {ft.shape[0]}" for key, ft in self.planned_state_features.items())
+        state_dims = [
+            ("rate_state_dims", fz.rate_state_dims, fz.max_state_velocity is not None or fz.max_state_acceleration is not None),
+            ("workspace_dims", fz.workspace_dims, fz.workspace_low is not None),
+            ("collision_position_dims", fz.collision_position_dims, fz.collision),
+        ]
+        for name, dims, used in state_dims:
+            if used and any(d < 0 or d >= state_dim for d in dims):
+                raise ValueError(
+                    f"--policy.feasibility.{name}={list(dims)} indexes the planned state, which has {state_dim} dims "
+                    f"({layout}); pass indices below {state_dim}, e.g. --policy.feasibility.{name}="
+                    f"[{','.join(map(str, range(min(3, state_dim))))}]."
+                )
+        if fz.workspace_low is not None and not len(fz.workspace_low) == len(fz.workspace_high) == len(fz.workspace_dims):
+            raise ValueError(
+                f"--policy.feasibility.workspace_low/high need one bound per workspace_dims entry ({list(fz.workspace_dims)})."
+            )
+        for name in ("action_low", "action_high", "hold_action"):
+            value = getattr(fz, name)
+            if value is not None and len(value) != action_dim:
+                raise ValueError(f"--policy.feasibility.{name} has {len(value)} values; the action has {action_dim}.")
 
     def take_condition_feature(self, key: str) -> bool:
         """Move a label feature (e.g. returns-to-go) out of `input_features` into `condition_features`.

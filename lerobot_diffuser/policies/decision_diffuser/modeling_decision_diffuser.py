@@ -12,6 +12,7 @@ from lerobot_diffuser.policies.common.policy import PlannedCandidates, PlannerPo
 from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import make_noise_scheduler
+from lerobot_diffuser.returns import load_return_metadata
 
 
 class DecisionDiffuserModel(nn.Module):
@@ -117,10 +118,6 @@ class DecisionDiffuserPolicy(PlannerPolicy):
 
     def _record_return_labelling(self, dataset_meta) -> None:
         """Copy the labelled dataset's reward spec, discount and scale into the config (saved with the checkpoint)."""
-        try:
-            from lerobot_diffuser.returns import load_return_metadata
-        except ImportError:
-            return
         metadata = load_return_metadata(dataset_meta.root)
         if metadata and metadata.get("return_key") == self.config.return_key:
             self.config.return_spec = metadata.get("reward_spec")
