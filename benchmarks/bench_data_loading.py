@@ -15,7 +15,11 @@ import time
 from pathlib import Path
 
 from lerobot.configs import FeatureType, PolicyFeature
-from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata, resolve_delta_timestamps
+from lerobot.datasets import (
+    LeRobotDataset,
+    LeRobotDatasetMetadata,
+    resolve_delta_timestamps,
+)
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig

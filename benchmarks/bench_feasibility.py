@@ -19,7 +19,12 @@ from lerobot.utils.constants import ACTION, OBS_STATE
 
 from lerobot_diffuser.envs.robosuite_env import RobosuiteGymEnv
 from lerobot_diffuser.feasibility.collision import Collision, MujocoScene
-from lerobot_diffuser.feasibility.filters import ActionBounds, CandidateBatch, RateLimits, Workspace
+from lerobot_diffuser.feasibility.filters import (
+    ActionBounds,
+    CandidateBatch,
+    RateLimits,
+    Workspace,
+)
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
 

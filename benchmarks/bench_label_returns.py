@@ -16,7 +16,13 @@ import numpy as np
 from lerobot.datasets import LeRobotDataset
 from lerobot.utils.constants import ACTION, OBS_STATE, REWARD, SUCCESS
 
-from lerobot_diffuser.returns.label import LabelReturnsConfig, _compute_labels, _normalise, _read_frame_columns, label_returns
+from lerobot_diffuser.returns.label import (
+    LabelReturnsConfig,
+    _compute_labels,
+    _normalise,
+    _read_frame_columns,
+    label_returns,
+)
 from lerobot_diffuser.returns.specs import CompositeReward, SuccessSource
 
 COLLISION = "next.collision"

@@ -19,8 +19,12 @@ from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 from lerobot.policies.diffusion.modeling_diffusion import DiffusionPolicy
 from lerobot.utils.constants import ACTION, OBS_STATE
 
-from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
-from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import DecisionDiffuserPolicy
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
+    DecisionDiffuserConfig,
+)
+from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import (
+    DecisionDiffuserPolicy,
+)
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
 

@@ -3,10 +3,16 @@
 from pathlib import Path
 
 import torch
-from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata, resolve_delta_timestamps
+from lerobot.datasets import (
+    LeRobotDataset,
+    LeRobotDatasetMetadata,
+    resolve_delta_timestamps,
+)
 from lerobot.policies.factory import make_policy, make_pre_post_processors
 
-from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
+    DecisionDiffuserConfig,
+)
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
 
 REPO_ID = "local/pusht_scripted"

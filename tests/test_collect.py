@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-
 from cli_helpers import eval_args, run_cli, train_args
+
 from lerobot_diffuser.data.collect import CollectConfig, collect
 from lerobot_diffuser.data.experts import DEFAULT_PROPORTIONS, ExpertConfig, make_expert
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env

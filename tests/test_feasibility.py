@@ -6,7 +6,12 @@ import torch
 from policy_helpers import policy_and_batch
 
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
-from lerobot_diffuser.feasibility.filters import ActionBounds, CandidateBatch, RateLimits, Workspace
+from lerobot_diffuser.feasibility.filters import (
+    ActionBounds,
+    CandidateBatch,
+    RateLimits,
+    Workspace,
+)
 
 STATE_KEYS = [("observation.state", 3)]
 

@@ -10,7 +10,9 @@ from lerobot.utils.constants import ACTION, OBS_STATE
 from policy_helpers import make_config, policy_and_batch
 
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
-from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import DecisionDiffuserPolicy
+from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import (
+    DecisionDiffuserPolicy,
+)
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
 
 POLICY_CLASSES = {"diffuser": DiffuserPolicy, "decision_diffuser": DecisionDiffuserPolicy}

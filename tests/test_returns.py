@@ -17,7 +17,12 @@ from lerobot_diffuser.returns import (
     RETURN_TO_GO_KEY,
     load_return_metadata,
 )
-from lerobot_diffuser.returns.label import LabelReturnsConfig, discounted_return_to_go, label_returns, main
+from lerobot_diffuser.returns.label import (
+    LabelReturnsConfig,
+    discounted_return_to_go,
+    label_returns,
+    main,
+)
 from lerobot_diffuser.returns.specs import (
     CompositeReward,
     DatasetReward,

@@ -1,10 +1,10 @@
 """What a user does: lerobot-train both planners on a LeRobotDataset, resume, and lerobot-eval on pusht."""
 
 import json
-import pytest
-from safetensors.torch import load_file
 
+import pytest
 from cli_helpers import eval_args, run_cli, train_args
+from safetensors.torch import load_file
 
 CASES = [
     ("diffuser", "pusht_image_dataset", "pixels_agent_pos"),

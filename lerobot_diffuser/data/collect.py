@@ -30,13 +30,24 @@ from lerobot.configs import parser
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 from lerobot.datasets.video_utils import VideoEncodingManager
 from lerobot.envs.configs import EnvConfig
-from lerobot.utils.constants import ACTION, HF_LEROBOT_HOME, OBS_ENV_STATE, OBS_IMAGES, OBS_STATE
+from lerobot.utils.constants import (
+    ACTION,
+    HF_LEROBOT_HOME,
+    OBS_ENV_STATE,
+    OBS_IMAGES,
+    OBS_STATE,
+)
 from tqdm import tqdm
 
 from lerobot_diffuser.data.card import card_kwargs, write_card
 from lerobot_diffuser.data.experts import ExpertConfig, make_expert
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
-from lerobot_diffuser.envs.spec import ACTION_NAMES, ENV_STATE_NAMES, STATE_NAMES, TASK_DESCRIPTIONS
+from lerobot_diffuser.envs.spec import (
+    ACTION_NAMES,
+    ENV_STATE_NAMES,
+    STATE_NAMES,
+    TASK_DESCRIPTIONS,
+)
 
 COLLECTION_FILE = "meta/collection.json"
 EPISODES_FILE = "meta/collection_episodes.jsonl"

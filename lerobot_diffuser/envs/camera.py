@@ -23,8 +23,8 @@ import weakref
 import mujoco
 import numpy as np
 
-from lerobot_diffuser.envs.contacts import body_subtree_geoms
 from lerobot_diffuser.envs.spec import RENDER_QUALITIES
+from lerobot_diffuser.mujoco_utils import body_subtree_geoms
 
 _VISUAL_GROUP, _ROBOT_COLLISION_GROUP, _HIDDEN_GROUP = 1, 2, 3
 _ARM_RGBA = (0.92, 0.92, 0.94, 1.0)

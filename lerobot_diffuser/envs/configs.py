@@ -16,7 +16,14 @@ from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.envs.configs import EnvConfig
 from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_IMAGES, OBS_STATE
 
-from lerobot_diffuser.envs.spec import ACTION_NAMES, ENV_STATE_NAMES, OBS_TYPES, RENDER_QUALITIES, STATE_NAMES, TASKS
+from lerobot_diffuser.envs.spec import (
+    ACTION_NAMES,
+    ENV_STATE_NAMES,
+    OBS_TYPES,
+    RENDER_QUALITIES,
+    STATE_NAMES,
+    TASKS,
+)
 
 GYM_NAMESPACE = "lerobot_diffuser"
 

@@ -12,16 +12,7 @@ from __future__ import annotations
 import numpy as np
 from robosuite.environments.manipulation.lift import Lift
 
-
-def body_subtree_geoms(model, root_body_id: int) -> np.ndarray:
-    """Boolean mask over geoms: True for every geom attached to `root_body_id` or a descendant."""
-    in_subtree = np.zeros(model.nbody, dtype=bool)
-    in_subtree[root_body_id] = True
-    # Bodies are stored parents-first, so one forward pass propagates membership down the tree.
-    for body in range(1, model.nbody):
-        if in_subtree[model.body_parentid[body]]:
-            in_subtree[body] = True
-    return in_subtree[model.geom_bodyid]
+from lerobot_diffuser.mujoco_utils import body_subtree_geoms  # noqa: F401  (re-exported for envs)
 
 
 class ContactMonitorMixin:

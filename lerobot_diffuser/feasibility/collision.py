@@ -17,16 +17,17 @@ scene (`MujocoScene.from_mjcf`).
 import mujoco
 import numpy as np
 
-from lerobot_diffuser.feasibility.filters import CandidateBatch, FeasibilityFilter, FilterResult
+from lerobot_diffuser.feasibility.filters import (
+    CandidateBatch,
+    FeasibilityFilter,
+    FilterResult,
+)
+from lerobot_diffuser.mujoco_utils import body_subtree_geoms
 
 
 def subtree_geoms(model: mujoco.MjModel, root_body: int) -> np.ndarray:
-    """Ids of the geoms on `root_body` and its descendants (bodies are stored parents first)."""
-    inside = np.zeros(model.nbody, dtype=bool)
-    inside[root_body] = True
-    for body in range(root_body + 1, model.nbody):
-        inside[body] = inside[model.body_parentid[body]]
-    return np.flatnonzero(inside[model.geom_bodyid])
+    """Ids of the geoms on `root_body` and its descendants."""
+    return np.flatnonzero(body_subtree_geoms(model, root_body))
 
 
 class MujocoScene:

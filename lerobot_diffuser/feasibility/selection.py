@@ -11,8 +11,15 @@ import numpy as np
 
 from lerobot_diffuser.feasibility.collision import Collision
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
-from lerobot_diffuser.feasibility.filters import ActionBounds, CandidateBatch, FeasibilityFilter, RateLimits, Workspace
+from lerobot_diffuser.feasibility.filters import (
+    ActionBounds,
+    CandidateBatch,
+    FeasibilityFilter,
+    RateLimits,
+    Workspace,
+)
 from lerobot_diffuser.feasibility.plan_record import CandidateVerdict
+
 
 def build_filters(config: FeasibilityConfig, action_min: np.ndarray, action_max: np.ndarray, scene=None) -> list[FeasibilityFilter]:
     filters: list[FeasibilityFilter] = []

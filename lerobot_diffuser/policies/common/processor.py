@@ -1,7 +1,11 @@
 from typing import Any
 
 import torch
-from lerobot.processor import PolicyAction, PolicyProcessorPipeline, make_default_pre_post_processors
+from lerobot.processor import (
+    PolicyAction,
+    PolicyProcessorPipeline,
+    make_default_pre_post_processors,
+)
 
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 

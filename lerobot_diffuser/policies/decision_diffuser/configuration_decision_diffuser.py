@@ -2,7 +2,10 @@ from dataclasses import dataclass
 
 from lerobot.configs import PreTrainedConfig
 
-from lerobot_diffuser.policies.common.configuration_planner import RETURN_LABEL_COMMAND, PlannerConfig
+from lerobot_diffuser.policies.common.configuration_planner import (
+    RETURN_LABEL_COMMAND,
+    PlannerConfig,
+)
 
 
 @PreTrainedConfig.register_subclass("decision_diffuser")

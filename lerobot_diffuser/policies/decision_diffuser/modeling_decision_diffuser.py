@@ -7,10 +7,20 @@ from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
-from lerobot_diffuser.policies.common.networks import InverseDynamics, ReturnCondition, make_temporal_unet
-from lerobot_diffuser.policies.common.policy import PlannedCandidates, PlannerPolicy, planned_states
+from lerobot_diffuser.policies.common.networks import (
+    InverseDynamics,
+    ReturnCondition,
+    make_temporal_unet,
+)
+from lerobot_diffuser.policies.common.policy import (
+    PlannedCandidates,
+    PlannerPolicy,
+    planned_states,
+)
 from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
-from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
+    DecisionDiffuserConfig,
+)
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import make_noise_scheduler
 from lerobot_diffuser.returns import load_return_metadata
 

@@ -9,7 +9,11 @@ from torch import Tensor, nn
 
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.common.networks import ValueHead, make_temporal_unet
-from lerobot_diffuser.policies.common.policy import PlannedCandidates, PlannerPolicy, planned_states
+from lerobot_diffuser.policies.common.policy import (
+    PlannedCandidates,
+    PlannerPolicy,
+    planned_states,
+)
 from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
 
