@@ -41,7 +41,6 @@ class ReturnCondition(nn.Module):
             nn.Linear(1, embed_dim), nn.Mish(), nn.Linear(embed_dim, embed_dim * 2), nn.Mish(), nn.Linear(embed_dim * 2, embed_dim)
         )
         self.null_embedding = nn.Parameter(torch.zeros(embed_dim))
-        self.embed_dim = embed_dim
 
     def forward(self, return_to_go: Tensor, drop: Tensor) -> Tensor:
         embedding = self.mlp(return_to_go.reshape(-1, 1))

@@ -105,15 +105,9 @@ class PlannerPolicy(PreTrainedPolicy):
             return None
         goal = self.units.unnormalize(goal_feature, history[goal_feature][:, -1])
         blocks = split_state_blocks(self.config)
-        physical_state = torch.cat(
-            [self.units.unnormalize(key, history[key][:, -1]) for key, _ in blocks], dim=-1
-        )
+        physical_state = self.units.map_blocks(blocks, planned_states(history, self.config)[:, -1], inverse=True)
         physical_state[:, self.config.goal_state_dims] = goal
-        normalised, start = [], 0
-        for key, dim in blocks:
-            normalised.append(self.units.normalize(key, physical_state[:, start : start + dim]))
-            start += dim
-        return torch.cat(normalised, dim=-1)[:, self.config.goal_state_dims]
+        return self.units.map_blocks(blocks, physical_state, inverse=False)[:, self.config.goal_state_dims]
 
     def set_collision_scene(self, scene) -> None:
         """Attach the MuJoCo scene (`feasibility.collision.MujocoScene`) the collision filter checks
@@ -188,12 +182,9 @@ class PlannerPolicy(PreTrainedPolicy):
     def _physical(self, candidates: PlannedCandidates):
         """(actions, states, state_keys) of every candidate in the dataset's units."""
         blocks = split_state_blocks(self.config)
-        state_parts, start = [], 0
-        for key, dim in blocks:
-            state_parts.append(self.units.unnormalize(key, candidates.states[..., start : start + dim]))
-            start += dim
-        actions = self._numpy(self.units.unnormalize(ACTION, candidates.actions))
-        return actions, self._numpy(torch.cat(state_parts, dim=-1)), blocks
+        states = self.units.map_blocks(blocks, candidates.states, inverse=True)
+        actions = self.units.unnormalize(ACTION, candidates.actions)
+        return self._numpy(actions), self._numpy(states), blocks
 
     def _record(self, history, candidates: PlannedCandidates, physical, selection, executed: Tensor) -> PlanRecord:
         actions, states, blocks = physical

@@ -26,6 +26,7 @@ from collections.abc import Callable
 import torch
 from diffusers.schedulers.scheduling_ddim import DDIMScheduler
 from diffusers.schedulers.scheduling_ddpm import DDPMScheduler
+from lerobot.policies.diffusion.modeling_diffusion import _make_noise_scheduler
 from torch import Tensor
 
 DenoiseFn = Callable[[Tensor, Tensor, dict[str, Tensor], Tensor], Tensor]
@@ -43,6 +44,33 @@ def apply_inpainting(sample: Tensor, inpaint_mask: Tensor | None, inpaint_values
     if inpaint_mask is None:
         return sample
     return torch.where(inpaint_mask, inpaint_values, sample)
+
+
+def make_noise_scheduler(config) -> DDPMScheduler | DDIMScheduler:
+    """diffusers' DDPM or DDIM scheduler from a planner config, through LeRobot's own factory."""
+    return _make_noise_scheduler(
+        config.noise_scheduler_type,
+        num_train_timesteps=config.num_train_timesteps,
+        beta_start=config.beta_start,
+        beta_end=config.beta_end,
+        beta_schedule=config.beta_schedule,
+        clip_sample=config.clip_sample,
+        clip_sample_range=config.clip_sample_range,
+        prediction_type=config.prediction_type,
+    )
+
+
+def noised_for_training(
+    scheduler: DDPMScheduler | DDIMScheduler, clean: Tensor, inpaint_mask: Tensor, inpaint_values: Tensor
+) -> tuple[Tensor, Tensor, Tensor]:
+    """The forward process for one training batch: (x_t with the inpainted entries clean, eps, t).
+
+    The denoiser sees the conditioning entries clean in training exactly as `sample` gives them.
+    """
+    noise = torch.randn_like(clean)
+    timesteps = torch.randint(0, scheduler.config.num_train_timesteps, (clean.shape[0],), device=clean.device)
+    noisy = apply_inpainting(scheduler.add_noise(clean, noise, timesteps), inpaint_mask, inpaint_values)
+    return noisy, noise, timesteps
 
 
 def _posterior_std(scheduler: DDPMScheduler | DDIMScheduler, timestep: int) -> float:

@@ -53,3 +53,15 @@ class PhysicalUnits(nn.Module):
 
     def normalize(self, key: str, tensor: Tensor) -> Tensor:
         return self._step(key)._apply_transform(tensor, key, self.features[key].type, inverse=False)
+
+    def map_blocks(self, blocks: list[tuple[str, int]], tensor: Tensor, *, inverse: bool) -> Tensor:
+        """(Un)normalise a concatenation of features along its last dim, block by block.
+
+        blocks: (key, dim) of each feature in `tensor[..., :]`, e.g. [observation.state, environment_state].
+        """
+        parts, start = [], 0
+        for key, dim in blocks:
+            part = tensor[..., start : start + dim]
+            parts.append(self.unnormalize(key, part) if inverse else self.normalize(key, part))
+            start += dim
+        return torch.cat(parts, dim=-1)

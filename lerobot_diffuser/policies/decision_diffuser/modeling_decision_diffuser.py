@@ -17,11 +17,14 @@ from lerobot_diffuser.policies.common.policy import (
     PlannerPolicy,
     planned_states,
 )
-from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
+from lerobot_diffuser.policies.common.sampler import (
+    make_noise_scheduler,
+    noised_for_training,
+    sample,
+)
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
     DecisionDiffuserConfig,
 )
-from lerobot_diffuser.policies.diffuser.modeling_diffuser import make_noise_scheduler
 from lerobot_diffuser.returns import load_return_metadata
 
 
@@ -62,9 +65,7 @@ class DecisionDiffuserModel(nn.Module):
         drop = ReturnCondition.training_drop_mask(states.shape[0], config.condition_dropout, states.device)
         mask, values = self._inpainting(states[:, 0])
 
-        noise = torch.randn_like(states)
-        timesteps = torch.randint(0, config.num_train_timesteps, (states.shape[0],), device=states.device)
-        noisy = apply_inpainting(self.noise_scheduler.add_noise(states, noise, timesteps), mask, values)
+        noisy, noise, timesteps = noised_for_training(self.noise_scheduler, states, mask, values)
         prediction = self._denoise(noisy, timesteps, observation_cond, return_to_go, drop)
         target = states if config.prediction_type == "sample" else noise
         weights = (~mask).float()

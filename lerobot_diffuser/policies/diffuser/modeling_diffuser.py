@@ -3,7 +3,6 @@
 
 import torch
 import torch.nn.functional as F  # noqa: N812
-from lerobot.policies.diffusion.modeling_diffusion import _make_noise_scheduler
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
@@ -14,21 +13,12 @@ from lerobot_diffuser.policies.common.policy import (
     PlannerPolicy,
     planned_states,
 )
-from lerobot_diffuser.policies.common.sampler import apply_inpainting, sample
+from lerobot_diffuser.policies.common.sampler import (
+    make_noise_scheduler,
+    noised_for_training,
+    sample,
+)
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
-
-
-def make_noise_scheduler(config):
-    return _make_noise_scheduler(
-        config.noise_scheduler_type,
-        num_train_timesteps=config.num_train_timesteps,
-        beta_start=config.beta_start,
-        beta_end=config.beta_end,
-        beta_schedule=config.beta_schedule,
-        clip_sample=config.clip_sample,
-        clip_sample_range=config.clip_sample_range,
-        prediction_type=config.prediction_type,
-    )
 
 
 class DiffuserModel(nn.Module):
@@ -74,9 +64,7 @@ class DiffuserModel(nn.Module):
         goal = states[:, -1, self.config.goal_state_dims] if self.config.goal_feature else None
         mask, values = self._inpainting(states[:, 0], goal)
 
-        noise = torch.randn_like(trajectory)
-        timesteps = torch.randint(0, self.config.num_train_timesteps, (trajectory.shape[0],), device=trajectory.device)
-        noisy = apply_inpainting(self.noise_scheduler.add_noise(trajectory, noise, timesteps), mask, values)
+        noisy, noise, timesteps = noised_for_training(self.noise_scheduler, trajectory, mask, values)
         prediction = self.unet(noisy, timesteps, global_cond=global_cond)
         target = trajectory if self.config.prediction_type == "sample" else noise
 
