@@ -82,9 +82,14 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
         task_reward: TaskReward | None = None,
         table_full_size=(0.8, 0.8, 0.05),
         table_friction=(1.0, 5e-3, 1e-4),
+        distractor: bool = False,
         **kwargs,
     ):
         self.layout = layout or ObstacleReachLayout()
+        # An evaluation perturbation: a visual-only red box on the table (cameras see it, nothing touches it).
+        self.with_distractor = distractor
+        self.distractor_pos = np.zeros(3)
+        self.obstacle_half_size = np.array(self.layout.obstacle_half_size)
         self.task_reward = task_reward or TaskReward()
         self.table_full_size = table_full_size
         self.table_friction = table_friction
@@ -127,10 +132,16 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
             obj_type="visual",
             joints=None,
         )
+        objects = [self.obstacle, self.target]
+        if self.with_distractor:
+            self.distractor = BoxObject(
+                name="distractor", size=[0.025, 0.025, 0.025], rgba=[0.9, 0.15, 0.1, 1.0], obj_type="visual", joints=None
+            )
+            objects.append(self.distractor)
         self.model = ManipulationTask(
             mujoco_arena=arena,
             mujoco_robots=[robot.robot_model],
-            mujoco_objects=[self.obstacle, self.target],
+            mujoco_objects=objects,
         )
 
     def _setup_references(self):
@@ -138,6 +149,8 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
         model = self.sim.model._model
         self.obstacle_body_id = model.body(self.obstacle.root_body).id
         self.target_body_id = model.body(self.target.root_body).id
+        self.obstacle_geom_ids = np.flatnonzero(model.geom_bodyid == self.obstacle_body_id)
+        self.distractor_body_id = model.body(self.distractor.root_body).id if self.with_distractor else None
         robot_root = model.body(self.robots[0].robot_model.root_body).id
         self.set_contact_pair(body_subtree_geoms(model, robot_root), model.geom_bodyid == self.obstacle_body_id)
 
@@ -177,8 +190,28 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
             self.robots[0].init_qpos = self._solve_start_qpos(self.start_pos)
             self.robots[0].reset(deterministic=False)
         model = self.sim.model._model
+        self._set_obstacle_size(np.array(self.layout.obstacle_half_size))  # undo an earlier obstacle_scale
         model.body_pos[self.obstacle_body_id] = self.obstacle_pos
         model.body_pos[self.target_body_id] = self.target_pos
+        if self.distractor_body_id is not None:
+            model.body_pos[self.distractor_body_id] = self.distractor_pos
+        self.sim.forward()
+
+    def _set_obstacle_size(self, half_size: np.ndarray) -> None:
+        model = self.sim.model._model
+        self.obstacle_half_size = np.asarray(half_size, dtype=float)
+        for geom in self.obstacle_geom_ids:
+            model.geom_size[geom] = self.obstacle_half_size
+            model.geom_rbound[geom] = np.linalg.norm(self.obstacle_half_size)
+            model.geom_aabb[geom, 3:] = self.obstacle_half_size
+
+    def change_obstacle(self, shift_y: float = 0.0, scale: float = 1.0) -> None:
+        """Contact change for evaluation: move the obstacle `shift_y` m along +y and scale its size by
+        `scale`, standing on the table. Lasts until the next reset."""
+        self._set_obstacle_size(np.array(self.layout.obstacle_half_size) * scale)
+        self.obstacle_pos = self.obstacle_pos + np.array([0.0, shift_y, 0.0])
+        self.obstacle_pos[2] = self.layout.table_height + self.obstacle_half_size[2]
+        self.sim.model._model.body_pos[self.obstacle_body_id] = self.obstacle_pos
         self.sim.forward()
 
     def _sample_layout(self) -> None:
@@ -190,6 +223,10 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
         self.obstacle_pos = np.array(
             [lay.obstacle_x, _uniform(rng, lay.obstacle_y), lay.table_height + lay.obstacle_half_size[2]]
         )
+        if self.with_distractor:  # drawn after the layout, so a seed's layout is the same with or without it
+            self.distractor_pos = np.array(
+                [_uniform(rng, (0.16, 0.26)), _uniform(rng, (-0.15, 0.15)), lay.table_height + 0.025]
+            )
 
     def _grip_site_id(self) -> int:
         return self.robots[0].eef_site_id["right"]
@@ -240,6 +277,6 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
             start_pos=self.start_pos.copy(),
             target_pos=self.target_pos.copy(),
             obstacle_pos=self.obstacle_pos.copy(),
-            obstacle_half_size=np.array(self.layout.obstacle_half_size),
-            obstacle_top=np.array(self.layout.obstacle_top),
+            obstacle_half_size=np.array(self.obstacle_half_size),
+            obstacle_top=np.array(self.layout.table_height + 2 * self.obstacle_half_size[2]),
         )

@@ -105,6 +105,7 @@ class RobosuiteGymEnv(gym.Env):
         time_penalty: float = 0.01,
         collision_penalty: float = 0.1,
         render_mode: str | None = "rgb_array",
+        distractor: bool = False,
     ):
         super().__init__()
         _check_choice("task", task, TASKS)
@@ -144,7 +145,7 @@ class RobosuiteGymEnv(gym.Env):
         # the same scene, so a seed means the same episode everywhere, not just in this process.
         with _global_numpy_seed(0):
             if task == "ObstacleReach":
-                self._env = ObstacleReach(task_reward=self.task_reward, **kwargs)
+                self._env = ObstacleReach(task_reward=self.task_reward, distractor=distractor, **kwargs)
             else:
                 self._env = LiftWithContacts(reward_shaping=False, **kwargs)
         sim = self._env.sim
@@ -255,6 +256,14 @@ class RobosuiteGymEnv(gym.Env):
             "cube_half_size": np.array(self._env.cube.size),
             "table_height": np.array(self._env.model.mujoco_arena.table_offset[2]),
         }
+
+    def change_obstacle(self, shift_y: float = 0.0, scale: float = 1.0) -> dict:
+        """ObstacleReach only: move / enlarge the obstacle now (an evaluation perturbation); returns the
+        new observation, which shows the moved obstacle."""
+        if not isinstance(self._env, ObstacleReach):
+            raise ValueError(f"change_obstacle needs the ObstacleReach task; this env is {self.task}.")
+        self._env.change_obstacle(shift_y, scale)
+        return self._observation(self._env._get_observations(force_update=True))
 
     @property
     def robosuite_env(self):
