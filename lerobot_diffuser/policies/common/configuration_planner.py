@@ -57,6 +57,11 @@ class PlannerConfig(DiffusionConfig):
     # Loss weight of padded (past-the-episode-end) actions is 0; padded states repeat the last state.
     do_mask_loss_for_padding: bool = True
 
+    # Decay per optimiser step of the weight average that plans (both papers: 0.995); 0 or None = plan with the trained weights (default 0.995).
+    ema_decay: float | None = 0.995
+    # Optimiser steps during which the average copies the weights before it starts averaging (Janner et al.'s step_start_ema; default 2000).
+    ema_start_step: int = 2000
+
     def __post_init__(self):
         downsampling = 2 ** len(self.down_dims)
         if self.horizon % downsampling != 0:
@@ -78,6 +83,13 @@ class PlannerConfig(DiffusionConfig):
             raise ValueError(f"`num_candidates` must be >= 1, got {self.num_candidates}.")
         if self.sampling_temperature <= 0:
             raise ValueError(f"`sampling_temperature` must be > 0, got {self.sampling_temperature}.")
+        if self.ema_decay is not None and not 0.0 <= self.ema_decay < 1.0:
+            raise ValueError(
+                f"`ema_decay` must be in [0, 1) (0 or null = no weight average), got {self.ema_decay}. "
+                "The papers use --policy.ema_decay=0.995."
+            )
+        if self.ema_start_step < 0:
+            raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")
 
     def validate_features(self) -> None:
         # Diffusion Policy requires a camera or an environment state; planners also run state-only

@@ -5,7 +5,8 @@ A planning model (`DiffuserModel`, `DecisionDiffuserModel`) is an nn.Module with
   - `plan(batch, global_cond, goal, num_candidates, generator, noise) -> PlannedCandidates` (normalised);
   - `compute_loss(batch) -> (loss, {name: float})`.
 `PlannerPolicy` adds the observation / action queues (as Diffusion Policy), candidate selection,
-the conversion of every candidate to physical units and the plan record.
+the conversion of every candidate to physical units, the plan record, and the exponential moving
+average of the model's weights that it plans with (`update()`, called by lerobot-train).
 """
 
 import time
@@ -23,6 +24,7 @@ from lerobot_diffuser.feasibility.filters import CandidateBatch
 from lerobot_diffuser.feasibility.plan_record import PlanRecord
 from lerobot_diffuser.feasibility.selection import build_filters, select
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
+from lerobot_diffuser.policies.common.ema import WeightAverage
 from lerobot_diffuser.policies.common.units import PhysicalUnits
 
 
@@ -54,6 +56,7 @@ class PlannerPolicy(PreTrainedPolicy):
         config.validate_features()
         self.config = config
         self.model = self.make_model(config)
+        self.ema = WeightAverage(self.model, config.ema_decay, config.ema_start_step) if config.ema_decay else None
         unit_features = {**config.planned_state_features, ACTION: config.action_feature}
         goal_feature = getattr(config, "goal_feature", None)
         if goal_feature:
@@ -69,6 +72,16 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def get_optim_params(self) -> dict:
         return self.model.parameters()
+
+    def update(self) -> None:
+        """Advance the weight average; `lerobot-train` calls this after every optimiser step."""
+        if self.ema is not None:
+            self.ema.update(self.model)
+
+    @property
+    def planning_model(self) -> nn.Module:
+        """The averaged weights once there are any (Janner et al. and Ajay et al. plan with them), else the trained ones."""
+        return self.ema.averaged if self.ema is not None and self.ema.ready else self.model
 
     @property
     def _observation_keys(self) -> list[str]:
@@ -135,15 +148,16 @@ class PlannerPolicy(PreTrainedPolicy):
         feasibility = self.config.feasibility
         t_start = time.perf_counter()
         deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3
+        model = self.planning_model
         history = self._history_batch(batch)
-        global_cond = self.model.encode(history)
+        global_cond = model.encode(history)
         goal = self._goal_in_trajectory_units(history)
         t_encoded = time.perf_counter()
         filters = self._filters()
         resamples, denoise_s, filter_s = 0, 0.0, 0.0
         while True:
             t0 = time.perf_counter()
-            candidates = self.model.plan(
+            candidates = model.plan(
                 history, global_cond, goal=goal, num_candidates=self.config.num_candidates, generator=generator, noise=noise
             )
             t1 = time.perf_counter()

@@ -37,6 +37,8 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     Diffusion:
         prediction_type: "epsilon" (default, as the paper) or "sample".
+        ema_decay / ema_start_step: the weight average that plans, as in `DiffuserConfig` (defaults
+            0.995 and 2000, the paper's code).
 
     Inverse dynamics:
         inverse_dynamics_hidden_dim: width of the 2-hidden-layer MLP (default 256).

@@ -47,6 +47,15 @@ class DiffuserConfig(PlannerConfig):
         action_weight: loss weight of the first planned action (paper: 10).
         do_mask_loss_for_padding: zero loss on actions padded past the episode end (default True).
 
+    Weight average (both papers plan with an exponential moving average of the weights):
+        ema_decay: decay per optimiser step (default 0.995, the papers' value; 0 or None = plan with
+            the trained weights). The references update their average every 10 steps, so their time
+            constant is ~2000 steps; ours, updated at every step, averages the last ~200 (pass 0.9995
+            for the references' ~2000). Saved in model.safetensors and continued by --resume.
+        ema_start_step: optimiser steps during which the average is a plain copy of the weights
+            (default 2000, the references' step_start_ema): runs shorter than this plan with their
+            trained weights.
+
     Goal conditioning:
         goal_feature: an observation key holding a goal for the planned state (e.g. a target
             position); None = no goal. When set, the last planned step's state dims
