@@ -1,0 +1,165 @@
+"""Any LeRobot policy checkpoint as an evaluation row, loaded and run exactly as `lerobot-eval` does.
+
+`LeRobotAgent` loads a checkpoint with LeRobot's own `make_policy` (from_pretrained) and
+`make_pre_post_processors(pretrained_path=...)`, converts each env observation with LeRobot's
+`preprocess_observation` and the env's processors, and calls `select_action` under
+`torch.inference_mode()`. What it adds: the perturbation's config overrides (validated by the
+config's own checks), a feature check against the env before any episode, the live collision
+scene for planners whose collision filter is on, and which steps planned.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+
+from lerobot_diffuser.evaluation.config import EvaluationError
+
+_CHECKPOINT_FILES = ("config.json", "model.safetensors")
+
+
+def resolve_checkpoint(name: str, source: str) -> Path:
+    """A pretrained_model folder, or a lerobot-train output_dir (its checkpoints/last/pretrained_model)."""
+    path = Path(source).expanduser()
+    for candidate in (path, path / "pretrained_model", path / "checkpoints" / "last" / "pretrained_model"):
+        if all((candidate / f).is_file() for f in _CHECKPOINT_FILES):
+            return candidate.resolve()
+    raise EvaluationError(
+        f"--policies: {name}: {source} is not a LeRobot checkpoint (no config.json and model.safetensors there or in "
+        "checkpoints/last/pretrained_model); pass a lerobot-train output_dir or its pretrained_model folder."
+    )
+
+
+def checkpoint_hash(path: Path) -> str:
+    """sha256 over the checkpoint's files (weights, config, processors): what --resume compares."""
+    digest = hashlib.sha256()
+    for file in sorted(p for p in path.iterdir() if p.is_file()):
+        digest.update(file.name.encode())
+        with file.open("rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                digest.update(block)
+    return digest.hexdigest()
+
+
+def training_dataset_root(path: Path) -> Path | None:
+    train_config = path / "train_config.json"
+    if not train_config.exists():
+        return None
+    root = json.loads(train_config.read_text()).get("dataset", {}).get("root")
+    return Path(root) if root else None
+
+
+class LeRobotAgent:
+    """One LeRobot checkpoint under one perturbation's overrides."""
+
+    kind = "lerobot"
+
+    def __init__(self, name: str, path: Path, env_cfg, device: str, overrides: dict[str, int]):
+        import torch
+        from lerobot.configs.policies import PreTrainedConfig
+        from lerobot.envs.factory import make_env_pre_post_processors
+        from lerobot.policies.factory import make_policy, make_pre_post_processors
+
+        self.name, self.path = name, path
+        config = PreTrainedConfig.from_pretrained(path)
+        config.pretrained_path = path
+        config.device = device
+        if overrides:
+            # dataclasses.replace re-runs the config's own validation (e.g. horizon multiple of 2**len(down_dims)).
+            config = dataclasses.replace(config, **overrides)
+            config.pretrained_path = path
+        self.config = config
+        check_features(name, config, env_cfg)
+        self.policy = make_policy(cfg=config, env_cfg=env_cfg).eval()
+        if overrides.get("num_inference_steps") and hasattr(self.policy, "diffusion"):
+            self.policy.diffusion.num_inference_steps = overrides["num_inference_steps"]  # Diffusion Policy keeps a copy
+        self.preprocessor, self.postprocessor = make_pre_post_processors(
+            policy_cfg=config, pretrained_path=str(path), preprocessor_overrides={"device_processor": {"device": device}}
+        )
+        self.env_preprocessor, self.env_postprocessor = make_env_pre_post_processors(env_cfg=env_cfg, policy_cfg=config)
+        self._torch = torch
+        self.has_camera = bool(config.image_features)
+        self.config_fields = {f.name for f in dataclasses.fields(config)}
+        self.n_action_steps = getattr(config, "n_action_steps", None)
+        feasibility = getattr(config, "feasibility", None)
+        self.uses_collision_scene = bool(feasibility is not None and feasibility.collision and not feasibility.collision_mjcf)
+        self.latency_budget_ms = getattr(feasibility, "latency_budget_ms", None)
+        self.state_range = _state_range(self.preprocessor)
+        self.last_plan = None
+        self._task = ""
+
+    def reset(self, env, seed: int) -> None:
+        self.policy.reset()
+        self._torch.manual_seed(seed)  # the same sampling noise for every run of this panel
+        self._task = getattr(env, "task_description", "") or getattr(env, "task", "") or ""
+        self.last_plan = None
+
+    def will_plan(self) -> bool:
+        queues = getattr(self.policy, "_queues", None)
+        from lerobot.utils.constants import ACTION
+
+        return queues is None or ACTION not in queues or len(queues[ACTION]) == 0
+
+    def act(self, observation: dict, env) -> np.ndarray:
+        from lerobot.envs.utils import preprocess_observation
+        from lerobot.utils.constants import ACTION
+
+        if self.uses_collision_scene and self.will_plan() and hasattr(env, "robosuite_env"):
+            from lerobot_diffuser.feasibility.collision import MujocoScene
+
+            # A private copy of the live scene: the filter checks the real obstacle, wherever it is now.
+            self.policy.set_collision_scene(MujocoScene.from_robosuite_env(env))
+        before = getattr(self.policy, "last_plan", None)
+        batch = preprocess_observation(_batched(observation))
+        batch["task"] = [self._task]
+        batch = self.preprocessor(self.env_preprocessor(batch))
+        with self._torch.inference_mode():
+            action = self.policy.select_action(batch)
+        action = self.env_postprocessor({ACTION: self.postprocessor(action)})[ACTION]
+        after = getattr(self.policy, "last_plan", None)
+        self.last_plan = after if after is not None and after is not before else None
+        return action.to("cpu").numpy()[0]
+
+
+def _batched(observation: dict) -> dict:
+    out = {}
+    for key, value in observation.items():
+        out[key] = _batched(value) if isinstance(value, dict) else np.asarray(value)[None]
+    return out
+
+
+def _state_range(preprocessor) -> tuple[np.ndarray, np.ndarray] | None:
+    """The training data's min / max of observation.state, from the checkpoint's normaliser."""
+    from lerobot.utils.constants import OBS_STATE
+
+    for step in getattr(preprocessor, "steps", []):
+        stats = getattr(step, "_tensor_stats", None) or {}
+        if OBS_STATE in stats and "min" in stats[OBS_STATE] and "max" in stats[OBS_STATE]:
+            return stats[OBS_STATE]["min"].cpu().numpy(), stats[OBS_STATE]["max"].cpu().numpy()
+    return None
+
+
+def check_features(name: str, config, env_cfg) -> None:
+    """Refuse a checkpoint whose inputs the env does not provide (missing camera, other state size)."""
+    from lerobot.envs.utils import env_to_policy_features
+
+    env_features = env_to_policy_features(env_cfg)
+    problems = []
+    for key, feature in config.input_features.items():
+        if key not in env_features:
+            problems.append(f"{key} {tuple(feature.shape)} is missing from the env")
+        elif tuple(env_features[key].shape) != tuple(feature.shape):
+            problems.append(f"{key} is {tuple(feature.shape)} in the checkpoint but {tuple(env_features[key].shape)} in the env")
+    for key, feature in config.output_features.items():
+        if key in env_features and tuple(env_features[key].shape) != tuple(feature.shape):
+            problems.append(f"{key} is {tuple(feature.shape)} in the checkpoint but {tuple(env_features[key].shape)} in the env")
+    if problems:
+        env_side = ", ".join(f"{k} {tuple(v.shape)}" for k, v in env_features.items())
+        raise EvaluationError(
+            f"--policies: {name}: the checkpoint does not fit --env.type={env_cfg.type}: {'; '.join(problems)} "
+            f"(env provides {env_side}). Match --env.obs_type / camera / size flags to the training data."
+        )

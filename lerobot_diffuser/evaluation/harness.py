@@ -1,0 +1,426 @@
+"""`lerobot-diffuser-eval`: every policy x perturbation x seed of one panel, one artifact folder.
+
+The artifact (`--output_dir`), everything needed to rerun or re-report:
+
+    config.json       resolved flags, checkpoints (path, sha256, training dataset), package versions,
+                      git commit, perturbations that did not apply (n/a, with the reason)
+    seeds.json        the panel
+    episodes.parquet  one row per step (see `TRACE_COLUMNS`), plan-record fields on planning steps
+    metrics.json      per policy x perturbation (evaluation/metrics.py, with 95% intervals)
+    failures.json     one label + evidence per failed episode (evaluation/failures.py)
+    report.md         tables, postmortem, what each perturbation changed against `none`
+    success_collision.png, paths.png     matplotlib plots
+    rollouts.rrd      with --rerun=true: camera, states, actions, every candidate plan by verdict
+    parts/            one parquet per finished episode (what --resume skips)
+
+Episodes run one after another in this process: with a CPU-sized checkpoint an ObstacleReach
+episode takes one to a few seconds here, so a 50-seed panel of one policy takes minutes.
+"""
+
+
+import json
+import logging
+import shutil
+import subprocess
+import sys
+import time
+import traceback
+from dataclasses import asdict
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+
+import draccus
+import numpy as np
+
+from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig, EvaluationError
+from lerobot_diffuser.evaluation.panel import check_disjoint, parse_seed_panel
+from lerobot_diffuser.evaluation.perturbations import Perturbation, check_applicable, parse_perturbation
+
+PARTS = "parts"
+# Flags that do not change what is measured; everything else must match for --resume.
+_RUN_ONLY = {"resume", "overwrite", "replay", "rerun", "plot_episodes", "output_dir"}
+
+
+def _versions() -> dict[str, str]:
+    out = {}
+    for package in ("lerobot", "lerobot_policy_diffuser", "torch", "robosuite", "mujoco", "diffusers", "rerun-sdk"):
+        try:
+            out[package] = version(package)
+        except PackageNotFoundError:
+            pass
+    return out
+
+
+def _git_commit() -> str | None:
+    try:
+        result = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=Path(__file__).parent, capture_output=True, text=True, timeout=5
+        )
+        return result.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def _prepare_output(cfg: EvalConfig) -> Path:
+    out = Path(cfg.output_dir)
+    if out.exists() and not out.is_dir():
+        raise EvaluationError(f"--output_dir={out} is a file; pass a folder for the artifact.")
+    if out.exists() and any(out.iterdir()):
+        is_artifact = (out / "config.json").exists()
+        if cfg.overwrite:
+            if not is_artifact:
+                raise EvaluationError(
+                    f"--overwrite=true refuses to delete {out}: it is not an evaluation artifact (no config.json)."
+                )
+            shutil.rmtree(out)
+        elif not cfg.resume:
+            raise EvaluationError(
+                f"--output_dir={out} already exists; pass --resume=true to continue that run, --overwrite=true to "
+                "replace it, or choose another --output_dir."
+            )
+        elif not is_artifact:
+            raise EvaluationError(f"--resume=true: {out} holds no evaluation artifact (no config.json).")
+    elif cfg.resume:
+        raise EvaluationError(f"--resume=true but {out} does not exist; drop --resume to start the run.")
+    (out / PARTS).mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def _part_name(policy: str, perturbation: Perturbation, seed: int) -> str:
+    safe = perturbation.name.replace("=", "-").replace("/", "_")
+    return f"{policy}__{safe}__{seed}.parquet"
+
+
+class Harness:
+    def __init__(self, cfg: EvalConfig):
+        self.cfg = cfg
+        self.panel = parse_seed_panel(cfg.seeds)
+        self.perturbations = [parse_perturbation(p) for p in cfg.perturbations]
+        self.env_task = getattr(cfg.env, "task", None)
+        self.checkpoints: dict[str, dict] = {}
+        self.notes: list[str] = []
+        for name, source in cfg.policies.items():
+            if source == BUILTIN:
+                self.checkpoints[name] = {"builtin": name}
+                continue
+            from lerobot_diffuser.evaluation.agents import checkpoint_hash, resolve_checkpoint, training_dataset_root
+
+            path = resolve_checkpoint(name, source)
+            root = training_dataset_root(path)
+            note = check_disjoint(self.panel, name, root)
+            if note:
+                self.notes.append(note)
+            self.checkpoints[name] = {"path": str(path), "sha256": checkpoint_hash(path), "dataset_root": str(root) if root else None}
+        self.max_steps = cfg.max_steps
+
+    # ---- agents and envs ---------------------------------------------------------------------
+
+    def make_agent(self, name: str, perturbation: Perturbation, action_dim: int):
+        from lerobot_diffuser.evaluation.agents import LeRobotAgent
+        from lerobot_diffuser.evaluation.baselines import ExpertAgent, MPCAgent
+
+        source = self.checkpoints[name]
+        if source.get("builtin") == "mpc":
+            return MPCAgent(self.cfg.mpc, self.env_task)
+        if source.get("builtin") == "expert":
+            return ExpertAgent(self.cfg.expert, self.env_task, action_dim)
+        return LeRobotAgent(name, Path(source["path"]), self.cfg.env, self.cfg.device, perturbation.policy_overrides())
+
+    def make_env(self, perturbation: Perturbation):
+        import gymnasium as gym
+
+        env_cfg = self.cfg.env
+        if env_cfg.gym_id not in gym.registry:
+            import importlib
+
+            importlib.import_module(env_cfg.package_name)
+        # The same constructor LeRobot's EnvConfig.create_envs uses for each sub-env.
+        return gym.make(env_cfg.gym_id, disable_env_checker=env_cfg.disable_env_checker, **env_cfg.gym_kwargs, **perturbation.env_kwargs())
+
+    # ---- one episode -------------------------------------------------------------------------
+
+    def run_episode(self, agent, env, policy: str, perturbation: Perturbation, seed: int, logger) -> list[dict]:
+        rows: list[dict] = []
+        rng = perturbation.rng(seed)
+        step, executed_history = 0, []
+        try:
+            observation, _ = env.reset(seed=seed)
+            unwrapped = env.unwrapped
+            if perturbation.kind in ("obstacle_shift", "obstacle_scale"):
+                shift = float(perturbation.value) if perturbation.kind == "obstacle_shift" else 0.0
+                scale = float(perturbation.value) if perturbation.kind == "obstacle_scale" else 1.0
+                observation = unwrapped.change_obstacle(shift_y=shift, scale=scale)
+            agent.reset(unwrapped, seed)
+            scene = _jsonable(unwrapped.scene_info()) if hasattr(unwrapped, "scene_info") else None
+            if logger is not None:
+                logger.start_episode(f"{policy}/{perturbation.name}/seed_{seed}", scene)
+            limit = self.max_steps or getattr(env.spec, "max_episode_steps", None) or 300
+            for step in range(limit):
+                seen = perturbation.perturb_observation(observation, rng)
+                may_plan = agent.will_plan()
+                t0 = time.perf_counter()
+                action = np.asarray(agent.act(seen, unwrapped), dtype=np.float32)
+                latency_ms = 1e3 * (time.perf_counter() - t0)
+                executed_history.append(action)
+                k = int(perturbation.value) if perturbation.kind == "action_delay" else 0
+                executed = executed_history[max(0, step - k)]
+                next_observation, reward, terminated, truncated, info = env.step(executed)
+                record = agent.last_plan
+                planned = record is not None or (agent.kind == "lerobot" and may_plan)
+                row = _step_row(policy, perturbation, seed, step, observation, executed, reward, info)
+                row["scene"] = json.dumps(scene) if step == 0 and scene else ""
+                row["planned"] = bool(planned)
+                row["plan_latency_ms"] = latency_ms if planned else float("nan")
+                row.update(_plan_fields(record))
+                rows.append(row)
+                if logger is not None:
+                    logger.log_step(step, observation, executed, record, latency_ms if planned else None)
+                observation = next_observation
+                if terminated or truncated:
+                    break
+        except Exception:  # noqa: BLE001  (an episode's failure is data, not the end of the run)
+            error = traceback.format_exc()
+            row = _step_row(policy, perturbation, seed, step, {}, None, 0.0, {})
+            row.update(_plan_fields(None), planned=False, plan_latency_ms=float("nan"), scene="", error=error)
+            rows.append(row)
+        return rows
+
+    # ---- the run -----------------------------------------------------------------------------
+
+    def run_config(self) -> dict:
+        resolved = draccus.encode(self.cfg)
+        return {
+            "tool": "lerobot-diffuser-eval",
+            "config": resolved,
+            "measured": {k: v for k, v in resolved.items() if k not in _RUN_ONLY},
+            "checkpoints": self.checkpoints,
+            "seeds": self.panel,
+            "perturbations": [p.name for p in self.perturbations],
+            "env": {"type": self.cfg.env.type, "task": self.env_task},
+            "versions": _versions(),
+            "git_commit": _git_commit(),
+            "command": "lerobot-diffuser-eval " + " ".join(sys.argv[1:]),
+            "notes": self.notes,
+            "not_applicable": {},
+            "policy_info": {},
+        }
+
+    def run(self) -> Path:
+        import pandas as pd
+        from tqdm import tqdm
+
+        from lerobot_diffuser.evaluation.report import finalize
+
+        cfg = self.cfg
+        out = _prepare_output(cfg)
+        config = self.run_config()
+        if cfg.resume:
+            stored = json.loads((out / "config.json").read_text())
+            if stored["measured"] != config["measured"] or stored["checkpoints"] != config["checkpoints"]:
+                changed = sorted(k for k in set(stored["measured"]) | set(config["measured"])
+                                 if stored["measured"].get(k) != config["measured"].get(k))
+                if stored["checkpoints"] != config["checkpoints"]:
+                    changed.append("checkpoints (content hash)")
+                raise EvaluationError(
+                    f"--resume=true: {out} was run with other settings ({', '.join(changed)}); resume with the same "
+                    "flags and checkpoints, or start a new --output_dir."
+                )
+            config["not_applicable"], config["policy_info"] = stored["not_applicable"], stored["policy_info"]
+        (out / "seeds.json").write_text(json.dumps({"seeds": self.panel, "spec": cfg.seeds}, indent=1))
+        self._write_config(out, config)
+
+        logger = None
+        if cfg.rerun:
+            from lerobot_diffuser.viz.rerun_log import RolloutLogger
+
+            rrd = out / "rollouts.rrd"
+            if rrd.exists():  # a resumed run logs its new episodes into a second file
+                rrd = out / f"rollouts-resumed-{len(list(out.glob('rollouts*.rrd')))}.rrd"
+            logger = RolloutLogger(rrd)
+
+        jobs = [(p, q) for p in cfg.policies for q in self.perturbations]
+        total = len(jobs) * len(self.panel)
+        done = {f.name for f in (out / PARTS).glob("*.parquet")}
+        progress = tqdm(total=total, initial=sum(_part_name(p, q, s) in done for p, q in jobs for s in self.panel),
+                        desc="lerobot-diffuser-eval", unit="episode")
+        running = {"success": 0, "collided": 0, "n": 0}
+        try:
+            for policy, perturbation in jobs:
+                todo = [s for s in self.panel if _part_name(policy, perturbation, s) not in done]
+                key = f"{policy}|{perturbation.name}"
+                if key in config["not_applicable"]:
+                    progress.update(len(todo))
+                    continue
+                if not todo:
+                    continue
+                env = self.make_env(perturbation)
+                try:
+                    reason = self._not_applicable(policy, perturbation, env)
+                    agent = None
+                    if reason is None:
+                        try:
+                            agent = self.make_agent(policy, perturbation, env.action_space.shape[0])
+                        except (ValueError, TypeError) as error:
+                            if isinstance(error, EvaluationError) or not perturbation.policy_overrides():
+                                raise
+                            reason = f"the policy's config rejects {perturbation.name}: {error}"
+                    if agent is not None:
+                        reason = check_applicable(perturbation, agent.kind, self.env_task, agent.has_camera, agent.config_fields)
+                    if reason is not None:
+                        config["not_applicable"][key] = reason
+                        self._write_config(out, config)
+                        progress.update(len(todo))
+                        continue
+                    config["policy_info"][policy] = _policy_info(agent)
+                    self._write_config(out, config)
+                    for seed in todo:
+                        rows = self.run_episode(agent, env, policy, perturbation, seed, logger)
+                        pd.DataFrame(rows).to_parquet(out / PARTS / _part_name(policy, perturbation, seed))
+                        running["n"] += 1
+                        running["success"] += any(r["success"] for r in rows)
+                        running["collided"] += any(bool(r["collision"]) for r in rows)
+                        progress.update(1)
+                        progress.set_postfix(
+                            row=key, success=f"{running['success'] / running['n']:.0%}",
+                            collided=f"{running['collided'] / running['n']:.0%}",
+                        )
+                finally:
+                    env.close()
+        except KeyboardInterrupt:
+            progress.close()
+            if logger is not None:
+                logger.close()
+            finalize(out)
+            raise SystemExit(
+                f"lerobot-diffuser-eval: interrupted; {out} holds a valid artifact of the finished episodes. "
+                "Continue with the same flags plus --resume=true."
+            ) from None
+        progress.close()
+        if logger is not None:
+            logger.close()
+        return finalize(out)
+
+    def _not_applicable(self, policy: str, perturbation: Perturbation, env) -> str | None:
+        source = self.checkpoints[policy]
+        kind = source.get("builtin", "lerobot")
+        if kind == "lerobot":
+            return None  # decided once the policy is loaded (its config and cameras)
+        return check_applicable(perturbation, kind, self.env_task, False, set())
+
+    @staticmethod
+    def _write_config(out: Path, config: dict) -> None:
+        (out / "config.json").write_text(json.dumps(config, indent=1, default=str))
+
+
+def _policy_info(agent) -> dict:
+    state_range = getattr(agent, "state_range", None)
+    return {
+        "kind": agent.kind,
+        "n_action_steps": getattr(agent, "n_action_steps", None),
+        "has_camera": agent.has_camera,
+        "latency_budget_ms": getattr(agent, "latency_budget_ms", None),
+        "state_range": None if state_range is None else [state_range[0].tolist(), state_range[1].tolist()],
+    }
+
+
+def _jsonable(value):
+    if isinstance(value, dict):
+        return {k: _jsonable(v) for k, v in value.items()}
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def _step_row(policy, perturbation, seed, step, observation, action, reward, info) -> dict:
+    collision = info.get("collision")
+    return {
+        "policy": policy,
+        "perturbation": perturbation.name,
+        "seed": int(seed),
+        "step": int(step),
+        "state": np.asarray(observation.get("agent_pos", []), dtype=float).tolist(),
+        "env_state": np.asarray(observation.get("environment_state", []), dtype=float).tolist(),
+        "action": [] if action is None else np.asarray(action, dtype=float).tolist(),
+        "reward": float(reward),
+        "collision": None if collision is None else bool(collision),
+        "success": bool(info.get("is_success", False)),
+        "error": "",
+    }
+
+
+def _plan_fields(record) -> dict:
+    """The plan record's fields for the trace (empty on steps that did not plan)."""
+    empty = {
+        "n_candidates": 0, "chosen_index": -1, "scores": [], "status": "", "over_budget": False, "resamples": 0,
+        "filtered": False, "candidate_feasible": [], "candidate_reasons": [], "chosen_verdicts": "[]",
+        "candidate_positions": "[]", "plan_positions": "[]", "plan_env_states": "[]", "timings_ms": "{}",
+    }
+    if record is None:
+        return empty
+    from lerobot_diffuser.viz.rerun_log import candidate_verdicts
+
+    chosen = int(record.chosen_index[0])
+    verdicts = candidate_verdicts(record)
+    states = np.asarray(record.candidate_states[0], dtype=float)
+    position_dims = min(3, record.state_keys[0][1])
+    env_block = None
+    offset = 0
+    for key, dim in record.state_keys:
+        if key.endswith("environment_state"):
+            env_block = (offset, offset + dim)
+        offset += dim
+    return {
+        "n_candidates": int(record.num_candidates),
+        "chosen_index": chosen,
+        "scores": [] if record.scores is None else np.asarray(record.scores[0], dtype=float).tolist(),
+        "status": record.status[0] if record.status else "no_filters",
+        "over_budget": bool(record.over_budget),
+        "resamples": int(record.resamples),
+        "filtered": bool(record.verdicts and any(record.verdicts[0])),
+        "candidate_feasible": [ok for ok, _ in verdicts],
+        "candidate_reasons": [reason for _, reason in verdicts],
+        "chosen_verdicts": json.dumps(
+            [[v.filter_name, bool(v.feasible), v.reason] for v in (record.verdicts[0][chosen] if record.verdicts else [])]
+        ),
+        "candidate_positions": json.dumps(np.round(states[..., :position_dims], 5).tolist()),
+        "plan_positions": json.dumps(np.round(states[chosen, :, :position_dims], 5).tolist()),
+        "plan_env_states": json.dumps([] if env_block is None else np.round(states[chosen, :, env_block[0]:env_block[1]], 5).tolist()),
+        "timings_ms": json.dumps(record.timings_ms),
+    }
+
+
+def replay(path: Path) -> Path:
+    from lerobot_diffuser.evaluation.report import finalize
+
+    path = Path(path)
+    if not (path / "config.json").exists() or not (path / "episodes.parquet").exists():
+        raise EvaluationError(
+            f"--replay={path} is not an evaluation artifact (needs config.json and episodes.parquet); pass the "
+            "--output_dir of a lerobot-diffuser-eval run."
+        )
+    return finalize(path, merge_parts=False)
+
+
+def main() -> None:
+    from lerobot.configs import parser
+
+    @parser.wrap()
+    def _cli(cfg: EvalConfig):
+        return replay(cfg.replay) if cfg.replay is not None else Harness(cfg).run()
+
+    logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
+    try:
+        out = _cli()
+    except EvaluationError as error:
+        print(f"error: {error}", file=sys.stderr)
+        sys.exit(2)
+    from lerobot_diffuser.evaluation.report import summary_table
+
+    print(summary_table(out))
+    print(f"lerobot-diffuser-eval: artifact in {out} (report.md, metrics.json, episodes.parquet, failures.json, plots)")
+
+
+if __name__ == "__main__":
+    main()
