@@ -208,3 +208,26 @@ def test_solver_and_temperature_are_flags_not_code_paths(solver, pusht_state_dat
     assert type(policy.model.noise_scheduler).__name__ == f"{solver}Scheduler"
     states = policy.last_plan.candidate_states
     assert not np.allclose(states[:, 0], states[:, 1])  # stochastic candidates differ
+
+
+def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_dataset, monkeypatch):
+    from lerobot_diffuser.policies.diffuser import modeling_diffuser
+
+    assert make_config("diffuser").guide_scale == 0.0
+    policy, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset, guide_scale=0.1)
+    scale = policy.config.value_normalisation  # recorded from the labelled dataset at construction
+    span = scale["raw_max"] - scale["raw_min"]
+    assert span > 0
+    seen = {}
+    real_sample = modeling_diffuser.sample
+
+    def spy(*args, **kwargs):
+        seen.update(kwargs)
+        return real_sample(*args, **kwargs)
+
+    monkeypatch.setattr(modeling_diffuser, "sample", spy)
+    policy.eval()
+    policy.predict_action_chunk(_observation(batch))
+    # grad R = span * grad J for our J in [0, 1]: the paper's alpha per unit of raw return.
+    assert seen["guide_scale"] == pytest.approx(0.1 * span) and seen["value_fn"] is not None
+    assert policy.last_plan.conditioning["value_guidance"]

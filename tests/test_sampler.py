@@ -107,3 +107,73 @@ def test_temperature_shrinks_the_spread(make_scheduler):
         return out.std(dim=1).mean()
 
     assert spread(0.5) < 0.75 * spread(1.0)
+
+
+def _gaussian_data_denoiser(scheduler, data_std: float):
+    """The exact epsilon predictor for data ~ N(0, data_std^2 I): plans have spread, so guidance can move them."""
+
+    def denoise_fn(x_t, t, condition, drop):
+        alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
+        x0 = alpha_bar.sqrt() * data_std**2 * x_t / (alpha_bar * data_std**2 + 1 - alpha_bar)
+        return (x_t - alpha_bar.sqrt() * x0) / (1 - alpha_bar).sqrt()
+
+    return denoise_fn
+
+
+def test_value_guidance_steps_by_the_variance_of_the_ddim_step_taken():
+    scheduler = _ddim()  # 10 reverse steps over 100 training steps: each one strides 10
+    mask = torch.zeros(1, H, D, dtype=torch.bool)
+    mask[:, 0] = True
+    seen = []
+
+    def value_fn(x_t, t, condition):
+        seen.append((int(t[0]), x_t.detach().clone()))
+        return x_t.sum(dim=(1, 2))  # grad J = 1 everywhere
+
+    sample(
+        _gaussian_data_denoiser(scheduler, 0.5), scheduler, {"c": torch.zeros(1, 1)}, (H, D), batch_size=1,
+        num_inference_steps=10, inpaint_mask=mask, inpaint_values=torch.zeros(1, H, D),
+        value_fn=value_fn, guide_scale=0.5, n_guide_steps=2, t_stopgrad=2,
+    )
+    timesteps = [int(t) for t in scheduler.timesteps]
+    # t_stopgrad counts sampling steps: the last two reverse steps are unguided, whatever their t.
+    assert [t for t, _ in seen[::2]] == timesteps[:-2]
+    abar = scheduler.alphas_cumprod
+    total_step_variance, total_one_train_step_variance = 0.0, 0.0
+    for (t, before), (_, after) in zip(seen[::2], seen[1::2], strict=True):
+        t_prev = timesteps[timesteps.index(t) + 1]
+        step_variance = float((1 - abar[t_prev]) / (1 - abar[t]) * (1 - abar[t] / abar[t_prev]))
+        moved = after - before
+        torch.testing.assert_close(moved[~mask], torch.full_like(moved[~mask], 0.5 * step_variance))
+        assert torch.all(moved[mask] == 0)  # inpainted entries are put back after every ascent step
+        total_step_variance += step_variance
+        total_one_train_step_variance += float((1 - abar[t - 1]) / (1 - abar[t]) * (1 - abar[t] / abar[t - 1]))
+    # What the sampler used before: the one-train-step posterior variance, several times smaller.
+    assert total_step_variance > 3 * total_one_train_step_variance
+
+
+def test_raising_guide_scale_raises_the_value_of_plans_and_keeps_the_inpainting():
+    scheduler = _ddim()
+    mask = torch.zeros(1, H, D, dtype=torch.bool)
+    mask[:, 0] = True
+    mask[:, -1, 2] = True
+    values = torch.full((1, H, D), -0.3)
+
+    def value_fn(x_t, t, condition):
+        return x_t[:, :, 0].mean(dim=1)  # "value": how high channel 0 runs over the plan
+
+    def plans(guide_scale):
+        return sample(
+            _gaussian_data_denoiser(scheduler, 0.5), scheduler, {"c": torch.zeros(1, 1)}, (H, D), batch_size=1,
+            num_inference_steps=10, num_candidates=32, inpaint_mask=mask, inpaint_values=values,
+            value_fn=value_fn, guide_scale=guide_scale, n_guide_steps=2, t_stopgrad=2,
+            generator=torch.Generator().manual_seed(0),
+        )
+
+    outs = [plans(scale) for scale in (0.0, 3.0, 10.0, 30.0)]
+    plan_values = [float(value_fn(out[0], None, None).mean()) for out in outs]
+    assert plan_values == sorted(plan_values) and plan_values[-1] > plan_values[0] + 0.2, plan_values
+    for out in outs:
+        assert torch.all(out[:, :, 0] == -0.3) and torch.all(out[:, :, -1, 2] == -0.3)
+    # The dims the value ignores keep their unguided spread (the plan is still drawn, not collapsed).
+    assert outs[-1][0, :, 1:-1, 1].std() > 0.5 * outs[0][0, :, 1:-1, 1].std()

@@ -9,8 +9,10 @@ is an argument and not a code path (see STYLE.md, CleanDiffuser). It supports:
 - classifier-free guidance (Decision Diffuser, Ajay et al. 2022, eq. 3):
   eps = eps_uncond + w * (eps_cond - eps_uncond), with both branches in one batched forward;
 - gradient guidance from a value function (Diffuser, Janner et al. 2022, sec. 3.2 / `n_step_guided_p_sample`):
-  before each reverse step, `n_guide_steps` ascent steps x <- x + guide_scale * var_t * grad J(x, t),
-  switched off for training timesteps below `t_stopgrad`;
+  before each reverse step, `n_guide_steps` ascent steps x <- x + guide_scale * var * grad J(x, t),
+  where var is the variance of the reverse step actually taken (t -> t - k for a solver that strides
+  k training steps, as DDIM with 10 of 100 does; the reference's DDPM takes k = 1), and none on the
+  last `t_stopgrad` sampling steps;
 - a sampling temperature that scales the initial noise and the noise injected by stochastic steps
   (Decision Diffuser samples with 0.5);
 - N candidates per batch element drawn in one batch: the conditioning is expanded once, not once per step.
@@ -73,13 +75,24 @@ def noised_for_training(
     return noisy, noise, timesteps
 
 
-def _posterior_std(scheduler: DDPMScheduler | DDIMScheduler, timestep: int) -> float:
-    """sqrt of the DDPM posterior variance beta~_t (Ho et al. 2020, eq. 7), used to scale value gradients."""
-    alphas_cumprod = scheduler.alphas_cumprod
-    alpha_bar_t = alphas_cumprod[timestep]
-    alpha_bar_prev = alphas_cumprod[timestep - 1] if timestep > 0 else torch.tensor(1.0)
-    beta_t = 1 - alpha_bar_t / alpha_bar_prev
-    return float(((1 - alpha_bar_prev) / (1 - alpha_bar_t) * beta_t).clamp_min(1e-20).sqrt())
+def previous_timestep(scheduler: DDPMScheduler | DDIMScheduler, timestep: int) -> int:
+    """The training timestep the solver's reverse step from `timestep` lands on (-1 past the end)."""
+    if isinstance(scheduler, DDIMScheduler):
+        return timestep - scheduler.config.num_train_timesteps // scheduler.num_inference_steps
+    return int(scheduler.previous_timestep(timestep))
+
+
+def step_variance(scheduler: DDPMScheduler | DDIMScheduler, timestep: int) -> float:
+    """Variance of the reverse step actually taken, t -> t' = previous_timestep(t): the posterior
+    q(x_t' | x_t, x_0) (Ho et al. 2020, eq. 7, over the strided step; DDIM's sigma^2 at eta = 1),
+    (1 - abar_t') / (1 - abar_t) * (1 - abar_t / abar_t'). For the reference's one-train-step DDPM
+    this is its beta~_t; a DDIM step over 10 of 100 cosine-schedule steps has 2.5-6 times that.
+    """
+    prev = previous_timestep(scheduler, timestep)
+    alpha_bar_t = scheduler.alphas_cumprod[timestep]
+    final = scheduler.final_alpha_cumprod if isinstance(scheduler, DDIMScheduler) else scheduler.one
+    alpha_bar_prev = scheduler.alphas_cumprod[prev] if prev >= 0 else final
+    return float((1 - alpha_bar_prev) / (1 - alpha_bar_t) * (1 - alpha_bar_t / alpha_bar_prev))
 
 
 def _ddpm_step_with_temperature(
@@ -135,6 +148,9 @@ def sample(
             broadcast over candidates.
         guidance_weight: classifier-free guidance weight w; None or 1.0 runs the conditional branch only.
         value_fn: J(x_t, t, condition) -> (batch,) value estimates, for gradient guidance.
+        guide_scale: the ascent step on J per unit of step variance (`scale_grad_by_std`), in J's units.
+        t_stopgrad: no guidance on the last `t_stopgrad` sampling (reverse) steps, as the reference's
+            t < t_stopgrad where each of its sampling steps is one training step.
         temperature: scales the initial noise and any injected noise (DDPM, or DDIM with eta > 0).
         eta: DDIM's stochasticity (0 = deterministic DDIM); ignored by DDPM.
         noise: optional initial noise (batch_size * num_candidates, *trajectory_shape), before temperature.
@@ -158,12 +174,13 @@ def sample(
     keep = torch.zeros(rows, dtype=torch.bool, device=device)
 
     scheduler.set_timesteps(num_inference_steps)
-    for t in scheduler.timesteps:
+    for step_index, t in enumerate(scheduler.timesteps):
         timestep = int(t)
         t_batch = torch.full((rows,), timestep, dtype=torch.long, device=device)
+        steps_left = len(scheduler.timesteps) - 1 - step_index  # 0 on the last reverse step
 
-        if value_fn is not None and guide_scale > 0 and n_guide_steps > 0 and timestep >= t_stopgrad:
-            grad_scale = guide_scale * (_posterior_std(scheduler, timestep) ** 2 if scale_grad_by_std else 1.0)
+        if value_fn is not None and guide_scale > 0 and n_guide_steps > 0 and steps_left >= t_stopgrad:
+            grad_scale = guide_scale * (step_variance(scheduler, timestep) if scale_grad_by_std else 1.0)
             for _ in range(n_guide_steps):
                 # lerobot-eval plans under torch.inference_mode(); the value gradient needs autograd,
                 # and tensors made in inference mode must be cloned outside it before autograd sees them.

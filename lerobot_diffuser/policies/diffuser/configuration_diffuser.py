@@ -67,10 +67,23 @@ class DiffuserConfig(PlannerConfig):
         value_key: returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the
             value head J(tau_t, t); default "observation.return_to_go".
         train_value: None = train the value head iff the dataset has `value_key`; True requires it.
-        guide_scale: value-gradient step size alpha (paper default 0.1; 0 disables guidance).
+        guide_scale: value-gradient step size alpha in the paper's units: per unit of *raw*
+            discounted return, which the reference's value function regresses (Janner et al.: 0.1
+            for locomotion, 1e-4 to 1e-3 on some tasks). Our value head regresses the return-to-go
+            min-max normalised to [0, 1], J = (R - raw_min) / (raw_max - raw_min), so grad R =
+            span * grad J and each ascent step is x += guide_scale * span * var * grad J, with span =
+            raw_max - raw_min from `value_normalisation` (1 when the dataset's labelling is unknown,
+            i.e. guide_scale is then in units of J). Default 0 (unguided): the former default 0.1,
+            in J units with a one-train-step variance, moved plans by ~1e-5 of their spread, so off
+            is what the measured defaults did; pass 0.1 for the paper's guidance.
         n_guide_steps: gradient steps per reverse step (paper default 2).
-        t_stopgrad: no guidance at training timesteps below this (paper default 2).
-        scale_grad_by_std: multiply the gradient by the posterior variance (paper: True).
+        t_stopgrad: no guidance on the last t_stopgrad *sampling* steps (default 2: the reference's
+            t < 2 of its 20 DDPM steps, each of which is one training step).
+        scale_grad_by_std: multiply the gradient by the variance of the reverse step actually taken
+            (one DDIM step over 10 of 100 training steps: 2.5-6x the one-step posterior variance) (paper: True).
+        value_normalisation: the labelled dataset's return scale {raw_min, raw_max, ...}, recorded
+            from its `meta/returns.json` at training time (saved in config.json), which converts
+            guide_scale as above.
         num_candidates: plans drawn per planning step in one batch; ranked by the value head when
             trained, otherwise candidate 0 runs (default 1).
 
@@ -89,10 +102,13 @@ class DiffuserConfig(PlannerConfig):
     value_key: str = "observation.return_to_go"
     train_value: bool | None = None
     value_hidden_dim: int = 128
-    guide_scale: float = 0.1
+    # Value-gradient step size in the paper's units (per unit of raw return; paper 0.1); 0 = unguided (default 0).
+    guide_scale: float = 0.0
     n_guide_steps: int = 2
     t_stopgrad: int = 2
     scale_grad_by_std: bool = True
+    # Recorded at training time from the dataset's meta/returns.json: the raw return scale that converts guide_scale (default None).
+    value_normalisation: dict | None = None
 
     def validate_features(self) -> None:
         super().validate_features()
@@ -119,3 +135,10 @@ class DiffuserConfig(PlannerConfig):
                     f"`{self.goal_feature}`) into the planned state of size {self.state_dim}."
                 )
             self.goal_state_dims = dims
+
+    @property
+    def value_guide_scale(self) -> float:
+        """`guide_scale` in units of our [0, 1] value target: times the raw return span (see the docstring)."""
+        scale = self.value_normalisation or {}
+        span = scale.get("raw_max", 1.0) - scale.get("raw_min", 0.0)
+        return self.guide_scale * (span if span > 0 else 1.0)

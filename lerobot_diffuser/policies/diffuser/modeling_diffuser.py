@@ -19,6 +19,7 @@ from lerobot_diffuser.policies.common.sampler import (
     sample,
 )
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
+from lerobot_diffuser.returns import load_return_metadata
 
 
 class DiffuserModel(nn.Module):
@@ -109,7 +110,7 @@ class DiffuserModel(nn.Module):
             inpaint_mask=mask,
             inpaint_values=values,
             value_fn=value_fn if guide else None,
-            guide_scale=config.guide_scale,
+            guide_scale=config.value_guide_scale,
             n_guide_steps=config.n_guide_steps,
             t_stopgrad=config.t_stopgrad,
             scale_grad_by_std=config.scale_grad_by_std,
@@ -138,6 +139,14 @@ class DiffuserPolicy(PlannerPolicy):
 
     config_class = DiffuserConfig
     name = "diffuser"
+
+    def __init__(self, config: DiffuserConfig, dataset_stats: dict | None = None, dataset_meta=None, **kwargs):
+        super().__init__(config, dataset_stats=dataset_stats, **kwargs)
+        if dataset_meta is not None and config.train_value:
+            # The raw return scale that converts guide_scale to our [0, 1] value units (saved in config.json).
+            metadata = load_return_metadata(dataset_meta.root)
+            if metadata and metadata.get("return_key") == config.value_key:
+                config.value_normalisation = metadata.get("normalisation")
 
     def make_model(self, config: DiffuserConfig) -> DiffuserModel:
         return DiffuserModel(config)
