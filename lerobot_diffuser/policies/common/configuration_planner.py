@@ -19,14 +19,17 @@ RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
 class PlannerConfig(DiffusionConfig):
     """Fields shared by `diffuser` and `decision_diffuser` (documented in each subclass)."""
 
-    # Planning window: step 0 is the current time; the first n_action_steps planned actions run.
+    # Frames of camera / state history encoded for conditioning (the planning window starts at the current step).
     n_obs_steps: int = 2
+    # Planned steps H, step 0 = now; a multiple of 2**len(down_dims).
     horizon: int = 16
+    # Planned actions executed before replanning; at most horizon (decision_diffuser: horizon - 1).
     n_action_steps: int = 8
+    # Episode-end frames never used as a window start (0: windows past the end are padded with the last state).
     drop_n_last_frames: int = 0
 
-    # Diffusion Policy leaves the environment state unnormalised (no "ENV" entry); a planner
-    # denoises it, so it is scaled to [-1, 1] like the robot state.
+    # Normalisation per feature type. ENV is MIN_MAX here: Diffusion Policy leaves the environment
+    # state raw, a planner denoises it, so it is scaled to [-1, 1] like the robot state.
     normalization_mapping: dict[str, NormalizationMode] = field(
         default_factory=lambda: {
             "VISUAL": NormalizationMode.MEAN_STD,
@@ -36,25 +39,37 @@ class PlannerConfig(DiffusionConfig):
         }
     )
 
-    # CPU-practical defaults; see the README for ImageNet weights when the Hub is reachable.
+    # torchvision weights of the ResNet encoder; None = train from scratch (no Hub needed), e.g. ResNet18_Weights.IMAGENET1K_V1 with use_group_norm=false.
     pretrained_backbone_weights: str | None = None
+    # GroupNorm instead of BatchNorm in the encoder backbone (needs pretrained_backbone_weights=None).
     use_group_norm: bool = True
+    # (H, W) random crop in training, center crop at inference; None = no crop.
     crop_shape: tuple[int, int] | None = None
+    # One encoder backbone per camera (false: shared by cameras of the same size; other sizes get their own).
     use_separate_rgb_encoder_per_camera: bool = False
+    # Channels per stage of the temporal U-Net over the trajectory (CPU-practical; the papers' U-Net is nearer (128, 256, 512)).
     down_dims: tuple[int, ...] = (64, 128, 256)
+    # Width of the diffusion-timestep embedding.
     diffusion_step_embed_dim: int = 64
 
+    # "DDIM" (fast, deterministic with ddim_eta=0) or "DDPM".
     noise_scheduler_type: str = "DDIM"
+    # Forward-process (noising) steps in training.
     num_train_timesteps: int = 100
+    # Reverse (denoising) steps per plan; None = num_train_timesteps.
     num_inference_steps: int | None = 10
+    # DDIM stochasticity: 0 = deterministic, 1 = DDPM-like.
     ddim_eta: float = 0.0
+    # Scale of the initial and injected noise; < 1 samples closer to the modes.
     sampling_temperature: float = 1.0
+    # Plans drawn per planning step in one batch (the observation is encoded once); ranked or filtered before one runs.
     num_candidates: int = 1
+    # Explicit checks on the candidates (--policy.feasibility.*); all off by default.
     feasibility: FeasibilityConfig = field(default_factory=FeasibilityConfig)
     # Filled by validate_features: dataset labels used as conditions (see take_condition_feature).
     condition_features: dict[str, PolicyFeature] | None = None
 
-    # Loss weight of padded (past-the-episode-end) actions is 0; padded states repeat the last state.
+    # Zero loss on actions padded past the episode end (padded states repeat the last state).
     do_mask_loss_for_padding: bool = True
 
     # Decay per optimiser step of the weight average that plans (both papers: 0.995); 0 or None = plan with the trained weights (default 0.995).
