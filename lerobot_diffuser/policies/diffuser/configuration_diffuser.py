@@ -92,20 +92,31 @@ class DiffuserConfig(PlannerConfig):
         candidate may run, with a fallback when none may; off by default.
     """
 
+    # What the U-Net predicts: "sample" (the clean trajectory x0, as the paper) or "epsilon" (the noise).
     prediction_type: str = "sample"
+    # Clip predicted clean trajectories to the normalised range [-1, 1].
     clip_sample: bool = True
+    # Loss weight of the first planned action (the one that runs; paper: 10).
     action_weight: float = 10.0
 
+    # Observation key holding a goal for the last planned state (e.g. a target position); None = no goal.
     goal_feature: str | None = None
+    # Indices into the planned state [observation.state, environment_state] that the goal fixes; None = the first len(goal).
     goal_state_dims: list[int] | None = None
 
+    # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.
     value_key: str = "observation.return_to_go"
+    # Train the value head: None = iff the dataset has value_key, true = require it, false = never.
     train_value: bool | None = None
+    # Channels of the value head (two residual stages of value_hidden_dim / 2 and value_hidden_dim).
     value_hidden_dim: int = 128
     # Value-gradient step size in the paper's units (per unit of raw return; paper 0.1); 0 = unguided (default 0).
     guide_scale: float = 0.0
+    # Value-gradient steps per reverse step (paper: 2).
     n_guide_steps: int = 2
+    # No guidance on the last t_stopgrad sampling steps (paper: 2).
     t_stopgrad: int = 2
+    # Multiply the value gradient by the variance of the reverse step taken (paper: true).
     scale_grad_by_std: bool = True
     # Recorded at training time from the dataset's meta/returns.json: the raw return scale that converts guide_scale (default None).
     value_normalisation: dict | None = None
