@@ -51,20 +51,33 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
+    # What the U-Net predicts: "epsilon" (the noise, as the paper) or "sample" (the clean states).
     prediction_type: str = "epsilon"
+    # Clip predicted clean states to the normalised range [-1, 1].
     clip_sample: bool = True
+    # Scale of the initial and injected noise (paper: 0.5).
     sampling_temperature: float = 0.5
 
+    # The dataset's returns-to-go feature (as written by lerobot-diffuser-label-returns, in [0, 1]); a condition, not an observation.
     return_key: str = "observation.return_to_go"
+    # Return-to-go asked for at inference, in return_key's units (1.0 = the best in the training data).
     target_return: float = 1.0
+    # Probability of dropping the return condition in training, which teaches the unconditional model for guidance (paper: 0.25).
     condition_dropout: float = 0.25
+    # Classifier-free guidance weight w: eps = eps_u + w (eps_c - eps_u); 1.0 = no guidance, one U-Net pass per step.
     guidance_weight: float = 1.2
+    # Width of the return embedding.
     return_embed_dim: int = 64
+    # Recorded at training time from the dataset's meta/returns.json: the reward spec behind return_key.
     return_spec: dict | None = None
+    # Recorded at training time from meta/returns.json: the discount of the returns-to-go.
     return_discount: float | None = None
+    # Recorded at training time from meta/returns.json: the raw return scale that target_return is normalised by.
     return_normalisation: dict | None = None
 
+    # Width of the inverse-dynamics MLP (two hidden layers) that turns consecutive planned states into actions.
     inverse_dynamics_hidden_dim: int = 256
+    # Weight of the inverse-dynamics loss next to the diffusion loss.
     inverse_dynamics_weight: float = 1.0
 
     def __post_init__(self):
