@@ -6,8 +6,8 @@ import dataclasses
 import torch
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.policies.diffusion.modeling_diffusion import (
+    DiffusionConditionalResidualBlock1d,
     DiffusionConditionalUnet1d,
-    DiffusionConv1dBlock,
     DiffusionSinusoidalPosEmb,
 )
 from lerobot.utils.constants import ACTION
@@ -52,30 +52,56 @@ class ReturnCondition(nn.Module):
 
 
 class ValueHead(nn.Module):
-    """J(tau_t, t, observation): predicts the (normalised) return-to-go of a noisy trajectory.
+    """J(tau_t, t): predicts the (normalised) return-to-go of a noisy trajectory.
 
-    A small temporal-conv encoder (LeRobot's Conv1d blocks) with a timestep embedding, in the role
-    of Diffuser's `ValueFunction` (a half U-Net); its gradient guides sampling and its value at
-    t = 0 ranks candidate plans.
+    The shape of Diffuser's `ValueFunction` (the down half of its temporal U-Net): residual blocks
+    (LeRobot's `DiffusionConditionalResidualBlock1d`) that each receive the diffusion-time embedding,
+    the time axis halved after each, then flattened rather than pooled, so the head knows *when*
+    along the plan a feature occurs (a return-to-go discounts late events), and the time embedding
+    again at the output MLP. Its gradient guides sampling and its value at t = 0 ranks candidates.
+
+    Like the reference's, it sees the trajectory and t only (the current state is inpainted at step
+    0). Given the observation embedding as well, it learned to read the return off the observation,
+    which the sampler cannot change: its gradient with respect to the plan was ~3e-4 per entry on
+    PushT, leaving guidance and ranking inert.
     """
 
-    def __init__(self, transition_dim: int, global_cond_dim: int, hidden_dim: int, kernel_size: int, n_groups: int):
+    def __init__(
+        self, transition_dim: int, horizon: int, hidden_dim: int, time_embed_dim: int, kernel_size: int, n_groups: int
+    ):
         super().__init__()
-        self.time_embedding = nn.Sequential(DiffusionSinusoidalPosEmb(hidden_dim), nn.Linear(hidden_dim, hidden_dim), nn.Mish())
-        self.conv = nn.Sequential(
-            DiffusionConv1dBlock(transition_dim, hidden_dim, kernel_size, n_groups=n_groups),
-            nn.Conv1d(hidden_dim, hidden_dim, 3, stride=2, padding=1),
-            DiffusionConv1dBlock(hidden_dim, hidden_dim, kernel_size, n_groups=n_groups),
+        self.time_embedding = nn.Sequential(
+            DiffusionSinusoidalPosEmb(time_embed_dim),
+            nn.Linear(time_embed_dim, time_embed_dim * 4),
+            nn.Mish(),
+            nn.Linear(time_embed_dim * 4, time_embed_dim),
         )
+        widths = [transition_dim, hidden_dim // 2, hidden_dim]
+        self.blocks = nn.ModuleList()
+        length = horizon
+        for in_channels, out_channels in zip(widths[:-1], widths[1:], strict=True):
+            self.blocks.append(
+                nn.ModuleList(
+                    [
+                        DiffusionConditionalResidualBlock1d(
+                            in_channels, out_channels, time_embed_dim, kernel_size=kernel_size, n_groups=n_groups
+                        ),
+                        nn.Conv1d(out_channels, out_channels, 3, stride=2, padding=1),  # the U-Net's downsampling
+                    ]
+                )
+            )
+            length = (length + 1) // 2
         self.head = nn.Sequential(
-            nn.Linear(hidden_dim * 2 + global_cond_dim, hidden_dim), nn.Mish(), nn.Linear(hidden_dim, 1)
+            nn.Linear(widths[-1] * length + time_embed_dim, hidden_dim), nn.Mish(), nn.Linear(hidden_dim, 1)
         )
 
-    def forward(self, trajectory: Tensor, timestep: Tensor, global_cond: Tensor) -> Tensor:
-        """trajectory (B, H, D), timestep (B,), global_cond (B, G) -> (B,)."""
-        pooled = self.conv(trajectory.transpose(1, 2)).mean(dim=-1)
-        features = torch.cat([pooled, self.time_embedding(timestep), global_cond], dim=-1)
-        return self.head(features).squeeze(-1)
+    def forward(self, trajectory: Tensor, timestep: Tensor) -> Tensor:
+        """trajectory (B, H, D), timestep (B,) -> (B,)."""
+        time = self.time_embedding(timestep)
+        features = trajectory.transpose(1, 2)
+        for block, downsample in self.blocks:
+            features = downsample(block(features, time))
+        return self.head(torch.cat([features.flatten(1), time], dim=-1)).squeeze(-1)
 
 
 class InverseDynamics(nn.Module):

@@ -67,6 +67,10 @@ class DiffuserConfig(PlannerConfig):
         value_key: returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the
             value head J(tau_t, t); default "observation.return_to_go".
         train_value: None = train the value head iff the dataset has `value_key`; True requires it.
+        value_hidden_dim: channels of the value head, the down half of a temporal U-Net like the
+            paper's ValueFunction: two residual stages (value_hidden_dim / 2, value_hidden_dim) that
+            each see the diffusion time, the time axis halved after each and flattened (default 128).
+            It sees the noisy trajectory and t only, as the paper's.
         guide_scale: value-gradient step size alpha in the paper's units: per unit of *raw*
             discounted return, which the reference's value function regresses (Janner et al.: 0.1
             for locomotion, 1e-4 to 1e-3 on some tasks). Our value head regresses the return-to-go

@@ -32,7 +32,10 @@ class DiffuserModel(nn.Module):
         self.unet = make_temporal_unet(config, self.transition_dim, self.encoder.output_dim)
         self.noise_scheduler = make_noise_scheduler(config)
         self.value_head = (
-            ValueHead(self.transition_dim, self.encoder.output_dim, config.value_hidden_dim, config.kernel_size, config.n_groups)
+            ValueHead(
+                self.transition_dim, config.horizon, config.value_hidden_dim, config.diffusion_step_embed_dim,
+                config.kernel_size, config.n_groups,
+            )
             if config.train_value
             else None
         )
@@ -81,7 +84,7 @@ class DiffuserModel(nn.Module):
         if self.value_head is not None:
             return_to_go = batch[self.config.value_key][:, n_obs - 1].reshape(-1).float()
             # The value head learns from the same noisy trajectories it will guide (Janner et al. sec. 3.2).
-            value = self.value_head(noisy.detach(), timesteps, global_cond.detach())
+            value = self.value_head(noisy.detach(), timesteps)
             value_loss = F.mse_loss(value, return_to_go)
             info["value_loss"] = value_loss.item()
             loss = loss + value_loss
@@ -97,7 +100,7 @@ class DiffuserModel(nn.Module):
             return self.unet(x_t, t, global_cond=condition["global_cond"])
 
         def value_fn(x_t, t, condition):
-            return self.value_head(x_t, t, condition["global_cond"])
+            return self.value_head(x_t, t)
 
         trajectories = sample(
             denoise_fn,
@@ -123,7 +126,7 @@ class DiffuserModel(nn.Module):
         if self.value_head is not None:
             flat = trajectories.flatten(0, 1)
             t0 = torch.zeros(flat.shape[0], dtype=torch.long, device=flat.device)
-            scores = self.value_head(flat, t0, global_cond.repeat_interleave(num_candidates, dim=0))
+            scores = self.value_head(flat, t0)
             scores = scores.reshape(trajectories.shape[:2])
         conditioning = {"goal": None if goal is None else goal.detach().cpu().numpy(), "value_guidance": guide}
         return PlannedCandidates(
