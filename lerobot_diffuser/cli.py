@@ -25,18 +25,26 @@ unchanged through draccus's nested decoding), and the parser itself turns any dr
 one line and exit status 2, as argparse does for a bad flag (only when the parser exits on errors,
 draccus's and argparse's default; `exit_on_error=False` still raises). While at it, a missing
 required flag or a missing / unknown `--x.type` is reported with the choices.
+
+`--help` takes a field's text from the comment above it (or inline, or a string below it). draccus
+finds a field by matching source lines against `name: type = default`, class docstring included,
+so a docstring entry such as "condition_dropout: probability of dropping the ..." was taken for the
+field and its (empty) comment shown; the docstring is blanked before that search.
 """
 
+import ast
 import dataclasses
 import functools
 import logging
 import sys
+import textwrap
 import typing
 
 from draccus import argparsing
 from draccus.choice_types import CHOICE_TYPE_KEY
 from draccus.parsers import decoding
 from draccus.utils import DecodingError, ParsingError, is_choice_type
+from draccus.wrappers import docstring
 
 logger = logging.getLogger(__name__)
 
@@ -169,6 +177,23 @@ def _parse_known_args(self, args=None, namespace=None, *, is_parse_args=False):
         fail(user_message(error))
 
 
+@functools.lru_cache(maxsize=256)
+def _class_source(cls) -> list[str] | None:
+    lines = _draccus_class_source(cls)
+    if lines is None:
+        return None
+    try:
+        body = ast.parse(textwrap.dedent("\n".join(lines))).body[0].body
+    except (SyntaxError, IndexError, AttributeError):
+        return lines
+    first = body[0]
+    if not (isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(first.value.value, str)):
+        return lines
+    # Keep the lines that open and close the docstring: draccus stops its upward search for a comment there.
+    start, end = first.lineno - 1, first.end_lineno - 1
+    return [("" if start < i < end else line) for i, line in enumerate(lines)]
+
+
 class _TorchcodecFallback(logging.Filter):
     """LeRobot picks a video decoder each time it builds a dataset config or a dataset, and where
     torchcodec is installed but FFmpeg's shared libraries are not, it logs torchcodec's whole loading
@@ -187,11 +212,11 @@ class _TorchcodecFallback(logging.Filter):
         self.reported = True
         if "libavutil" in message and "cannot open shared object file" in message:
             reason = "FFmpeg's shared libraries (versions 4-8) are not installed"
-            fix = "install FFmpeg (e.g. `apt-get install ffmpeg`) to decode with torchcodec"
+            fix = "install FFmpeg (`apt-get install ffmpeg`) to decode with torchcodec"
         else:
-            reason = "it cannot be loaded"
-            fix = "run `python -c 'import torchcodec'` to see why"
-        record.msg = f"torchcodec is installed but {reason}: videos are decoded with pyav instead ({fix})."
+            reason = "cannot be loaded"
+            fix = "`python -c 'import torchcodec'` says why"
+        record.msg = f"torchcodec is installed but {reason}: videos are decoded with pyav instead; {fix}."
         record.args = ()
         return True
 
@@ -223,6 +248,7 @@ def _quiet_logs() -> None:
 _draccus_decode_dataclass = decoding.decode_dataclass
 _draccus_decode_choice_class = decoding.decode_choice_class
 _draccus_parse_known_args = argparsing.ArgumentParser.parse_known_args
+_draccus_class_source = docstring._get_class_source
 
 
 def install() -> None:
@@ -234,4 +260,5 @@ def install() -> None:
     decoding.decode_choice_class = _decode_choice_class
     decoding.get_decoding_fn.cache_clear()  # it caches partials of the functions replaced above
     argparsing.ArgumentParser.parse_known_args = _parse_known_args
+    docstring._get_class_source = _class_source
     _quiet_logs()

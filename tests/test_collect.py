@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 from cli_helpers import eval_args, run_cli, train_args
 
-from lerobot_diffuser.data.collect import CollectConfig, collect
+from lerobot_diffuser.data.collect import CollectConfig, CollectionError, collect
 from lerobot_diffuser.data.experts import DEFAULT_PROPORTIONS, ExpertConfig, make_expert
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 
@@ -123,7 +123,7 @@ def test_ctrl_c_then_resume_equals_an_uninterrupted_run_and_nothing_is_clobbered
     monkeypatch.setattr(collect_module, "run_episode", real_run_episode)
     assert len(_frames(interrupted)) == 6  # the half-recorded episode was dropped
 
-    with pytest.raises(FileExistsError, match=r"--overwrite=true.*--resume=true"):
+    with pytest.raises(CollectionError, match=r"--overwrite=true.*--resume=true"):
         collect(_state_only(interrupted, 2))
     with pytest.raises(ValueError, match=r"\['seed'\]"):
         collect(_state_only(interrupted, 2, resume=True, seed=5))
@@ -139,7 +139,7 @@ def test_ctrl_c_then_resume_equals_an_uninterrupted_run_and_nothing_is_clobbered
     assert len(_frames(straight)) == 6
     (tmp_path / "not_a_dataset").mkdir()
     (tmp_path / "not_a_dataset" / "notes.txt").write_text("mine")
-    with pytest.raises(FileExistsError, match="not a LeRobot dataset"):
+    with pytest.raises(CollectionError, match="not a LeRobot dataset"):
         collect(_state_only(tmp_path / "not_a_dataset", 1, overwrite=True))
 
 

@@ -26,10 +26,8 @@ from pathlib import Path
 import datasets
 import draccus
 import numpy as np
-from lerobot.configs import parser
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 from lerobot.datasets.video_utils import VideoEncodingManager
-from lerobot.envs.configs import EnvConfig
 from lerobot.utils.constants import (
     ACTION,
     HF_LEROBOT_HOME,
@@ -39,7 +37,9 @@ from lerobot.utils.constants import (
 )
 from tqdm import tqdm
 
+from lerobot_diffuser.cli import UserInputError, exit_on_user_error
 from lerobot_diffuser.data.card import card_kwargs, write_card
+from lerobot_diffuser.data.check import check_dataset_files
 from lerobot_diffuser.data.experts import ExpertConfig, make_expert
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 from lerobot_diffuser.envs.spec import (
@@ -54,38 +54,55 @@ EPISODES_FILE = "meta/collection_episodes.jsonl"
 COLLISION_MEANING = {"ObstacleReach": "robot-obstacle contact", "Lift": "robot-table contact"}
 # Flags that do not change what is collected; everything else must match to --resume.
 _RUN_ONLY_FLAGS = {"episodes", "overwrite", "resume", "push_to_hub", "private", "root", "image_writer_threads"}
+RECOLLECT = "Collect it again with the same flags and --overwrite=true."
+
+
+class CollectionError(UserInputError, ValueError):
+    """A flag or an existing folder that lerobot-diffuser-collect refuses to work with."""
+
+
+class CollectEnvConfig(draccus.ChoiceRegistry):
+    """The `--env.type` choices of lerobot-diffuser-collect: the envs it has scripted experts for.
+
+    A registry of its own, so that `--help` and the parser offer these and not every EnvConfig
+    LeRobot knows; `robosuite` is the default, so `--env.task=Lift` needs no `--env.type`.
+    """
+
+    @classmethod
+    def default_choice_name(cls) -> str:
+        return "robosuite"
+
+
+CollectEnvConfig.register_subclass("robosuite", RobosuiteEnvConfig)
 
 
 @dataclass
 class CollectConfig:
-    """Flags of lerobot-diffuser-collect.
+    """Flags of lerobot-diffuser-collect: which task, how many episodes, and where they go."""
 
-    env: the task (only --env.type=robosuite is supported; see lerobot_diffuser/envs/configs.py).
-    episodes: number of episodes the dataset holds at the end (with --resume: in total).
-    repo_id: dataset id, e.g. local/obstacle_reach (or your_hf_user/name to push).
-    root: dataset folder; default $HF_LEROBOT_HOME/<repo_id>.
-    seed: episode i uses env seed `seed + i`.
-    expert: scripted-expert settings (--expert.noise_std, --expert.proportions).
-    use_videos: store cameras as MP4 video (true) or as PNG images in the parquet files (false,
-        the default: small datasets decode faster as images).
-    overwrite: delete an existing dataset at root first.
-    resume: continue an existing, compatible collection at root up to `episodes`.
-    push_to_hub: push with LeRobot's LeRobotDataset.push_to_hub when done.
-    private: make the pushed repository private.
-    image_writer_threads: threads that PNG-encode frames while the simulation runs.
-    """
-
-    env: EnvConfig = field(default_factory=RobosuiteEnvConfig)
+    # The task: robosuite's ObstacleReach or Lift (--env.task), with its --env.* settings.
+    env: CollectEnvConfig = field(default_factory=RobosuiteEnvConfig)
+    # Episodes the dataset holds at the end (with --resume=true: in total, not new ones).
     episodes: int = 200
+    # Dataset id, e.g. local/obstacle_reach (your_hf_user/name to push it to the Hub).
     repo_id: str = "local/obstacle_reach"
+    # Dataset folder; None = $HF_LEROBOT_HOME/<repo_id>.
     root: Path | None = None
+    # Episode i resets the env with seed `seed + i` and draws the expert's mode from it.
     seed: int = 0
+    # Scripted-expert settings.
     expert: ExpertConfig = field(default_factory=ExpertConfig)
+    # Store cameras as MP4 video (true) or as PNG images in the parquet files (false: small datasets decode faster).
     use_videos: bool = False
+    # Delete an existing dataset at the root first.
     overwrite: bool = False
+    # Continue an existing collection at the root, made with the same flags, up to --episodes.
     resume: bool = False
+    # Push the dataset to the Hub when done (LeRobotDataset.push_to_hub; needs `huggingface-cli login`).
     push_to_hub: bool = False
+    # Make the pushed Hub repository private.
     private: bool = False
+    # Threads that PNG-encode camera frames while the simulation runs.
     image_writer_threads: int = 4
 
     def __post_init__(self):
@@ -186,40 +203,47 @@ def _read_episode_records(root: Path) -> list[dict]:
 def _prepare_root(cfg: CollectConfig) -> tuple[bool, list[dict]]:
     """Returns (resuming, existing episode records); refuses to mix or clobber datasets."""
     root = cfg.dataset_root
+    if root.exists() and not root.is_dir():
+        raise CollectionError(
+            f"--root={root} is a file; the dataset needs a folder. Pass a new folder or one holding a dataset."
+        )
     exists = root.exists() and any(root.iterdir())
     if not exists:
         if cfg.resume:
-            raise FileNotFoundError(f"--resume=true but there is no dataset at {root}; drop --resume to start one.")
+            raise CollectionError(f"--resume=true but there is no dataset at {root}; drop --resume to start one.")
         return False, []
     is_dataset = (root / "meta" / "info.json").exists()
     if cfg.overwrite:
         if not is_dataset:
-            raise FileExistsError(
+            raise CollectionError(
                 f"--overwrite=true refuses to delete {root}: it is not a LeRobot dataset (no meta/info.json). "
                 "Pick another --root or empty the folder yourself."
             )
         shutil.rmtree(root)
         return False, []
     if not cfg.resume:
-        raise FileExistsError(
+        raise CollectionError(
             f"{root} already holds {'a dataset' if is_dataset else 'files'}. Pass --overwrite=true to replace it, "
             "--resume=true to continue that collection, or choose another --root / --repo_id."
         )
     stored_path = root / COLLECTION_FILE
     if not stored_path.exists():
-        raise ValueError(f"--resume=true: {root} was not written by lerobot-diffuser-collect (no {COLLECTION_FILE}).")
-    stored = json.loads(stored_path.read_text())["settings"]
+        raise CollectionError(f"--resume=true: {root} was not written by lerobot-diffuser-collect (no {COLLECTION_FILE}).")
+    info = check_dataset_files(root, fix=RECOLLECT)
+    try:
+        stored = json.loads(stored_path.read_text())["settings"]
+    except (json.JSONDecodeError, KeyError, TypeError):
+        raise CollectionError(f"--resume=true: {stored_path} is damaged (no collection settings). {RECOLLECT}") from None
     wanted = collection_record(cfg, dataset_features(cfg.env, cfg.use_videos))["settings"]
     if stored != wanted:
         diff = sorted(k for k in set(stored) | set(wanted) if stored.get(k) != wanted.get(k))
-        raise ValueError(
+        raise CollectionError(
             f"--resume=true: the flags differ from the collection stored in {stored_path} in {diff} "
             f"(stored: { {k: stored.get(k) for k in diff} }). Resume with the original flags, or use --overwrite=true."
         )
-    info = json.loads((root / "meta" / "info.json").read_text())
     records = _read_episode_records(root)[: info["total_episodes"]]
     if len(records) != info["total_episodes"]:
-        raise ValueError(
+        raise CollectionError(
             f"--resume=true: {root} holds {info['total_episodes']} episodes but {EPISODES_FILE} describes "
             f"{len(records)}; the dataset was not closed cleanly. Recollect with --overwrite=true."
         )
@@ -327,8 +351,7 @@ def collect(cfg: CollectConfig) -> LeRobotDataset:
     return dataset
 
 
-@parser.wrap()
-def collect_cli(cfg: CollectConfig):
+def collect_cli(cfg: CollectConfig) -> LeRobotDataset:
     # robosuite logs every controller load at INFO and HF datasets draws a bar per episode: keep
     # the terminal to our one progress bar.
     from robosuite.utils.log_utils import ROBOSUITE_DEFAULT_LOGGER
@@ -338,8 +361,10 @@ def collect_cli(cfg: CollectConfig):
     return collect(cfg)
 
 
+@exit_on_user_error
 def main():
-    collect_cli()
+    # draccus's own parser: its --help lists every --env.* flag of the one env type we support.
+    collect_cli(draccus.parse(CollectConfig))
 
 
 if __name__ == "__main__":

@@ -51,15 +51,12 @@ _FINGERTIP_DEPTH = 0.014
 
 @dataclass
 class ExpertConfig:
-    """Scripted expert settings (`--expert.*` on lerobot-diffuser-collect).
+    """Scripted expert settings (`--expert.*` on lerobot-diffuser-collect); the modes of each task
+    and their default proportions are in this module's docstring."""
 
-    noise_std: std of Gaussian noise added to each position command, in action units
-        (1 unit = 5 cm of OSC goal offset); 0 gives noise-free demonstrations.
-    proportions: mode -> probability (renormalised). None uses the task's documented defaults
-        (see this module's docstring). E.g. --expert.proportions='{over: 1.0}' collects only one mode.
-    """
-
+    # Std of the Gaussian noise on each position command, in action units (1 unit = 5 cm of OSC goal offset); 0 = noise-free.
     noise_std: float = 0.05
+    # Mode -> probability (renormalised), e.g. '{over: 1.0}' for one mode only; None = the task's default proportions.
     proportions: dict[str, float] | None = None
 
     def resolved_proportions(self, task: str) -> dict[str, float]:

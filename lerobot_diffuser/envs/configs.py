@@ -35,38 +35,40 @@ def gym_id(task: str) -> str:
 @EnvConfig.register_subclass("robosuite")
 @dataclass
 class RobosuiteEnvConfig(EnvConfig):
-    """robosuite tasks (Panda, MuJoCo, rendered headless with MUJOCO_GL=egl).
-
-    task: "ObstacleReach" (reach a target behind an obstacle; see envs/obstacle_reach.py) or
-        "Lift" (robosuite's cube lift).
-    fps: control frequency in Hz (robosuite's control_freq); also the dataset fps.
-    episode_length: steps before truncation (gymnasium TimeLimit).
-    obs_type: "pixels_agent_pos" (cameras + state) or "state" (no rendering at all).
-    camera_name: comma-separated robosuite camera names, each becomes observation.images.<name>.
-    observation_height / observation_width: camera frame size in pixels.
-    render_quality: "fast" (robot drawn with its collision meshes; no shadows, reflections or
-        multisampling: ~3-4 ms a frame on CPU OpenGL instead of ~25-50, see envs/camera.py) or
-        "full" (robosuite's look).
-    controller: "OSC_POSITION" (action (4,): dx, dy, dz, gripper) or "OSC_POSE" (action (7,)).
-    terminate_on_success: end the episode on the first successful step.
-    success_reward / time_penalty / collision_penalty: reward weights (see envs/reward.py):
-        r = success_reward * success - time_penalty - collision_penalty * collision.
+    """robosuite tasks (Panda, MuJoCo, rendered headless with MUJOCO_GL=egl): ObstacleReach (reach a
+    target behind an obstacle; envs/obstacle_reach.py) and Lift (robosuite's cube lift). Reward per
+    step: success_reward * success - time_penalty - collision_penalty * collision (envs/reward.py).
     """
 
+    # The task: ObstacleReach or Lift.
     task: str | None = "ObstacleReach"
+    # Control frequency in Hz (robosuite's control_freq); also the dataset's fps.
     fps: int = 20
+    # Steps before the episode is truncated (gymnasium TimeLimit).
     episode_length: int = 200
+    # "pixels_agent_pos" (cameras + state) or "state" (no rendering at all).
     obs_type: str = "pixels_agent_pos"
+    # Comma-separated robosuite camera names; each becomes observation.images.<name>.
     camera_name: str = "agentview"
+    # Camera frame height in pixels.
     observation_height: int = 84
+    # Camera frame width in pixels.
     observation_width: int = 84
+    # "fast" (collision meshes, no shadows, reflections or multisampling: ~3-4 ms a frame on CPU, see envs/camera.py) or "full" (robosuite's look, ~25-50 ms).
     render_quality: str = "fast"
+    # "OSC_POSITION" (action dx, dy, dz, gripper) or "OSC_POSE" (7-d action).
     controller: str = "OSC_POSITION"
+    # End the episode on its first successful step.
     terminate_on_success: bool = True
+    # Reward on a successful step.
     success_reward: float = 1.0
+    # Reward subtracted on every step.
     time_penalty: float = 0.01
+    # Reward subtracted on a step with a collision (ObstacleReach: robot-obstacle, Lift: robot-table contact).
     collision_penalty: float = 0.1
+    # Filled from obs_type, camera_name and the frame size; not a flag to set.
     features: dict[str, PolicyFeature] = field(default_factory=dict)
+    # Filled with the features: env key -> LeRobot key; not a flag to set.
     features_map: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self):

@@ -10,51 +10,59 @@ FALLBACKS = ("least_violating", "hold", "resample")
 
 @dataclass
 class FeasibilityConfig:
-    """Which explicit checks decide what may run (all off by default: plain planner behaviour).
+    """Which explicit checks decide what may run (all off by default: plain planner behaviour), and
+    what runs when no candidate passes. Every verdict lands in the plan record.
 
-    action_bounds: reject candidates with an action outside [action_low, action_high].
-    action_low / action_high: per-dim bounds in the dataset's units; None = the dataset's min / max
-        (from the stats saved in the checkpoint), widened by action_bounds_margin x range.
-    max_action_delta: largest per-step change of any action dim (scalar), None = unchecked.
-    max_state_velocity / max_state_acceleration: largest per-step change (first / second
-        difference, Euclidean norm) of the planned states `rate_state_dims`, None = unchecked.
-    workspace_low / workspace_high: box for the planned states `workspace_dims` (the end-effector
-        position in our robosuite tasks), None = unchecked.
-    collision: check the planned end-effector path (`collision_position_dims`) against a MuJoCo
-        scene: one attached with `policy.set_collision_scene(...)` (our evaluation does, from a copy
-        of the env's state) or the MJCF `collision_mjcf` (robot + static scene, for a real robot;
-        with `collision_moving_body`, `collision_obstacle_bodies`, `collision_eef_site`).
-    collision_margin: clearance in metres that counts as a collision.
-    latency_budget_ms: deadline per plan, from the start of planning (encode + denoise + filter);
-        candidates are checked in groups of `check_group_size` and, once it passes, the choice is
-        made among those checked so far and the step is marked over budget. None = no deadline.
-    fallback: when no candidate is feasible: "least_violating" (fewest failed filters, then the
-        smallest violation), "hold" (execute `hold_action` for the chunk) or "resample" (draw a new
-        batch of candidates up to `max_resamples` times, then least-violating).
+    The collision check tests the planned end-effector path against a MuJoCo scene: one attached
+    with `policy.set_collision_scene(...)` (our evaluation does, from a copy of the env's state), or
+    the MJCF `collision_mjcf` (robot + static scene, e.g. for a real robot).
     """
 
+    # Reject candidates with an action outside [action_low, action_high].
     action_bounds: bool = False
+    # Per-dim lower action bounds in the dataset's units; None = the dataset's min (from the checkpoint's stats).
     action_low: list[float] | None = None
+    # Per-dim upper action bounds in the dataset's units; None = the dataset's max.
     action_high: list[float] | None = None
+    # Widening of the dataset's min / max bounds, as a fraction of their range.
     action_bounds_margin: float = 0.0
+    # Largest per-step change of any action dim; None = unchecked.
     max_action_delta: float | None = None
+    # Largest per-step change (Euclidean norm) of the planned states rate_state_dims; None = unchecked.
     max_state_velocity: float | None = None
+    # Largest second difference (Euclidean norm) of the planned states rate_state_dims; None = unchecked.
     max_state_acceleration: float | None = None
+    # Planned-state indices that the velocity / acceleration limits apply to.
     rate_state_dims: list[int] = field(default_factory=lambda: [0, 1, 2])
+    # Lower corner of the box for the planned states workspace_dims (the end-effector position in our robosuite tasks); None = unchecked.
     workspace_low: list[float] | None = None
+    # Upper corner of that box; set with workspace_low.
     workspace_high: list[float] | None = None
+    # Planned-state indices that the workspace box applies to.
     workspace_dims: list[int] = field(default_factory=lambda: [0, 1, 2])
+    # Check the planned end-effector path (collision_position_dims) against a MuJoCo scene.
     collision: bool = False
+    # MJCF file of robot + static scene for the collision check; None = the scene attached with policy.set_collision_scene.
     collision_mjcf: str | None = None
+    # With collision_mjcf: the body that moves with the planned end effector.
     collision_moving_body: str | None = None
+    # With collision_mjcf: the bodies it must not touch.
     collision_obstacle_bodies: list[str] | None = None
+    # With collision_mjcf: the site whose position the planned states give.
     collision_eef_site: str | None = None
+    # Planned-state indices of the end-effector position for the collision check.
     collision_position_dims: list[int] = field(default_factory=lambda: [0, 1, 2])
+    # Clearance in metres that still counts as a collision.
     collision_margin: float = 0.0
+    # Deadline per plan in ms from the start of planning (encode + denoise + filter); past it the choice is made among the candidates checked so far. None = no deadline.
     latency_budget_ms: float | None = None
+    # Candidates checked per group under a latency budget.
     check_group_size: int = 4
+    # When no candidate is feasible: "least_violating" (fewest failed filters, then smallest violation), "hold" (run hold_action) or "resample".
     fallback: str = "least_violating"
+    # The action that holds position for your controller (e.g. zeros for a delta controller); needed by fallback=hold.
     hold_action: list[float] | None = None
+    # With fallback=resample: new batches of candidates drawn before falling back to least_violating.
     max_resamples: int = 2
 
     def __post_init__(self):

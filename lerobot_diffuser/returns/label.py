@@ -16,17 +16,16 @@ import logging
 import os
 import shlex
 import shutil
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import draccus
 import numpy as np
 import pandas as pd
 import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
-from lerobot.configs import parser
 from lerobot.datasets import LeRobotDataset, modify_features
 from lerobot.datasets.compute_stats import aggregate_stats, compute_episode_stats
 from lerobot.datasets.io_utils import load_stats, write_stats
@@ -37,6 +36,8 @@ from lerobot.utils.utils import init_logging
 from scipy.signal import lfilter
 from tqdm import tqdm
 
+from lerobot_diffuser.cli import exit_on_user_error
+from lerobot_diffuser.data.check import check_dataset_files
 from lerobot_diffuser.returns import (
     EPISODE_RETURN_KEY,
     LABELLED_REWARD_KEY,
@@ -60,34 +61,31 @@ _MAX_LISTED = 20
 
 @dataclass
 class LabelReturnsConfig:
-    """What `lerobot-diffuser-label-returns` labels, how, and where the result goes.
+    """What `lerobot-diffuser-label-returns` labels, how, and where the result goes."""
 
-    repo_id: the source dataset (read only).
-    reward: the reward specification (`--reward.type=dataset|sparse_success|composite`, fields
-        in `lerobot_diffuser.returns.specs`).
-    root: the source's local folder (the one holding meta/ and data/); default
-        $HF_LEROBOT_HOME/repo_id, downloaded from the Hub if absent there.
-    output_repo_id: the new dataset's id; default `<repo_id>_rtg`.
-    output_root: the new dataset's folder; default $HF_LEROBOT_HOME/output_repo_id. Must not exist.
-    discount: gamma in R_t = sum_k gamma^(k-t) r_k, in (0, 1]; 1.0 gives the undiscounted
-        return-to-go.
-    overwrite: replace an existing output folder (only one that holds a LeRobotDataset or is empty).
-    push_to_hub: upload the output with LeRobot's `LeRobotDataset.push_to_hub` (needs a Hub repo id
-        and a token).
-    private: with push_to_hub, create the Hub repository as private.
-    license: license written to the dataset card (a Hub license identifier).
-    """
-
+    # The source dataset, e.g. local/obstacle_reach (only read, never modified).
     repo_id: str
+    # The reward specification: --reward.type=dataset|sparse_success|composite and its --reward.* fields.
     reward: RewardSpec
+    # The source's local folder (the one holding meta/ and data/); None = $HF_LEROBOT_HOME/<repo_id>, fetched from the Hub if absent.
     root: str | None = None
+    # The new dataset's id; None = <repo_id>_rtg.
     output_repo_id: str | None = None
+    # The new dataset's folder (must not exist); None = $HF_LEROBOT_HOME/<output_repo_id>.
     output_root: str | None = None
+    # gamma in R_t = sum_k gamma^(k-t) r_k, in (0, 1]; 1.0 gives the undiscounted return-to-go.
     discount: float = 0.99
+    # Replace an existing output folder (only one that holds a LeRobotDataset or is empty).
     overwrite: bool = False
+    # Upload the output with LeRobot's LeRobotDataset.push_to_hub (needs a Hub repo id and `huggingface-cli login`).
     push_to_hub: bool = False
+    # With --push_to_hub=true, create the Hub repository as private.
     private: bool = False
+    # License written to the dataset card (a Hub license identifier).
     license: str | None = "apache-2.0"
+
+    def __post_init__(self):
+        _validate_scalars(self)
 
 
 @dataclass
@@ -206,15 +204,20 @@ def _validate_scalars(cfg: LabelReturnsConfig) -> None:
 
 
 def _load_source(cfg: LabelReturnsConfig) -> LeRobotDataset:
+    # Labelling never decodes a frame; naming the video backend spares LeRobot's torchcodec probe.
     if cfg.root is not None:
         if not (Path(cfg.root) / "meta" / "info.json").is_file():
             raise ReturnLabellingError(
                 f"--root={cfg.root}: expected a LeRobotDataset folder holding meta/info.json. Pass the "
                 f"folder that contains meta/ and data/, or leave --root out to use $HF_LEROBOT_HOME/{cfg.repo_id}."
             )
-        return LeRobotDataset(cfg.repo_id, root=cfg.root)
+        check_dataset_files(cfg.root)
+        return LeRobotDataset(cfg.repo_id, root=cfg.root, video_backend="pyav")
+    cached = HF_LEROBOT_HOME / cfg.repo_id
+    if (cached / "meta" / "info.json").is_file():
+        check_dataset_files(cached)
     try:
-        return LeRobotDataset(cfg.repo_id)
+        return LeRobotDataset(cfg.repo_id, video_backend="pyav")
     except Exception as error:  # Hub / cache errors are long and vary; say what to do instead.
         raise ReturnLabellingError(
             f"--repo_id={cfg.repo_id}: could not load it from $HF_LEROBOT_HOME or the Hub ({error}). "
@@ -397,19 +400,11 @@ def command_line(cfg: LabelReturnsConfig) -> str:
     return "lerobot-diffuser-label-returns " + " ".join(shlex.quote(arg) for arg in args)
 
 
-@parser.wrap()
-def label_returns_cli(cfg: LabelReturnsConfig) -> LabelResult:
-    return label_returns(cfg)
-
-
+@exit_on_user_error
 def main() -> None:
     init_logging()
-    try:
-        result = label_returns_cli()
-    except ReturnLabellingError as error:
-        print(f"error: {error}", file=sys.stderr)
-        sys.exit(2)
-    print(result.summary())
+    # draccus's own parser: its --help lists the fields of every reward spec.
+    print(label_returns(draccus.parse(LabelReturnsConfig)).summary())
 
 
 if __name__ == "__main__":

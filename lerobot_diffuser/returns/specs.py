@@ -27,11 +27,13 @@ import draccus
 import numpy as np
 from lerobot.utils.constants import REWARD, SUCCESS
 
+from lerobot_diffuser.cli import UserInputError
+
 DEFAULT_COLLISION_KEY = "next.collision"
 DEFAULT_EPISODE_SUCCESS_KEY = "success"
 
 
-class ReturnLabellingError(ValueError):
+class ReturnLabellingError(UserInputError, ValueError):
     """A user input (dataset, flag or path) that return labelling cannot work with.
 
     The message names the input, what was expected and what to do instead.
@@ -87,7 +89,8 @@ class SuccessSource:
 
 @dataclass
 class RewardSpec(draccus.ChoiceRegistry, abc.ABC):
-    """Base of the reward specifications; subclasses register with `RewardSpec.register_subclass`."""
+    """How each frame's reward is computed: `--reward.type` picks a specification, `--reward.*` sets
+    its fields. Subclasses register with `RewardSpec.register_subclass`."""
 
     @property
     def type(self) -> str:
@@ -127,11 +130,9 @@ def _flag(values: np.ndarray) -> np.ndarray:
 @RewardSpec.register_subclass("dataset")
 @dataclass
 class DatasetReward(RewardSpec):
-    """The dataset's own reward column, unchanged.
+    """The dataset's own reward column, unchanged."""
 
-    reward_key: per-frame reward column to copy (default `next.reward`).
-    """
-
+    # Per-frame reward column to copy.
     reward_key: str = REWARD
 
     def frame_keys(self) -> list[str]:
@@ -144,19 +145,16 @@ class DatasetReward(RewardSpec):
 @RewardSpec.register_subclass("sparse_success")
 @dataclass
 class SparseSuccessReward(RewardSpec):
-    """A bonus on success frames, zero elsewhere.
+    """A bonus on success frames, zero elsewhere. Success frames come from `successful_episodes`,
+    else the per-frame column `success_key`, else the episode column `episode_success_key`."""
 
-    success_bonus: reward on each success frame (reward units; any sign, usually > 0).
-    success_key: per-frame success flag column (bool or 0/1), default `next.success`.
-    episode_success_key: episode-level success column in meta/episodes, used when `success_key`
-        is absent: the last frame of each episode where it is true is the success frame.
-    successful_episodes: explicit episode indices whose last frame is a success frame; takes
-        precedence over both columns (for datasets that record success nowhere, e.g. expert demos).
-    """
-
+    # Reward on each success frame (reward units; any sign, usually > 0).
     success_bonus: float = 1.0
+    # Per-frame success flag column (bool or 0/1): every frame where it is set is a success frame.
     success_key: str = SUCCESS
+    # Episode-level success column in meta/episodes, used when success_key is absent: the last frame of each true episode.
     episode_success_key: str = DEFAULT_EPISODE_SUCCESS_KEY
+    # Episode indices whose last frame is a success frame, e.g. '[0,3]'; takes precedence over both columns.
     successful_episodes: list[int] | None = None
 
     @property
@@ -181,22 +179,19 @@ class CompositeReward(SparseSuccessReward):
     """r_t = success_bonus * success_t - time_penalty - collision_penalty * collision_t
     + dataset_reward_weight * dataset_reward_t.
 
-    The source document's example: a sparse success bonus, a time penalty (plans get more direct)
-    and a collision penalty (plans avoid contact). Success fields as in `sparse_success`.
-
-    time_penalty: cost per frame (reward units, >= 0, subtracted on every frame).
-    collision_penalty: cost per colliding frame (reward units, >= 0; 0 disables the term and the
-        need for a collision column).
-    collision_key: per-frame collision flag column (bool or 0/1; non-zero means colliding),
-        default `next.collision`.
-    dataset_reward_weight: weight of the dataset's own reward (0 disables the term).
-    dataset_reward_key: the dataset's reward column, default `next.reward`.
+    The reward of the ObstacleReach demo: a sparse success bonus, a time penalty (plans get more
+    direct) and a collision penalty (plans avoid contact). Success fields as in `sparse_success`.
     """
 
+    # Cost per frame (reward units, >= 0, subtracted on every frame).
     time_penalty: float = 0.01
+    # Cost per colliding frame (reward units, >= 0); 0 drops the term and the need for a collision column.
     collision_penalty: float = 0.5
+    # Per-frame collision flag column (bool or 0/1; non-zero means colliding).
     collision_key: str = DEFAULT_COLLISION_KEY
+    # Weight of the dataset's own reward (0 drops the term).
     dataset_reward_weight: float = 0.0
+    # The dataset's reward column.
     dataset_reward_key: str = REWARD
 
     def validate(self) -> None:

@@ -1,0 +1,248 @@
+"""A newcomer's mistakes, one per command: each ends with one `error:` sentence as the last line,
+exit status 2, no traceback and nothing written; the logs say each thing once; every flag of our
+configs has help text. Each case runs the installed console script, as the user does."""
+
+import dataclasses
+import io
+import os
+import subprocess
+import typing
+from contextlib import redirect_stdout
+from pathlib import Path
+
+import numpy as np
+import pytest
+from cli_helpers import BIN
+from draccus.utils import is_choice_type
+
+from lerobot_diffuser.data.check import DatasetDamagedError, check_dataset_files
+from lerobot_diffuser.data.collect import CollectConfig
+from lerobot_diffuser.data.experts import ExpertConfig
+from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
+from lerobot_diffuser.feasibility.config import FeasibilityConfig
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
+from lerobot_diffuser.returns.label import LabelReturnsConfig
+from lerobot_diffuser.returns.specs import CompositeReward, DatasetReward, SparseSuccessReward
+
+
+def run_command(command: str, *args: str, home: Path) -> tuple[subprocess.CompletedProcess, list[str]]:
+    env = {**os.environ, "HF_LEROBOT_HOME": str(home / "hf_lerobot_home")}
+    result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=300, env=env)
+    return result, result.stderr.strip().splitlines()
+
+
+def assert_one_line_error(result: subprocess.CompletedProcess, lines: list[str], sentence: str) -> None:
+    output = f"--- stdout\n{result.stdout[-3000:]}\n--- stderr\n{result.stderr[-3000:]}"
+    assert result.returncode == 2, output
+    assert lines and lines[-1] == f"error: {sentence}", output
+    assert "Traceback" not in result.stderr, output
+
+
+@pytest.fixture(scope="module")
+def tiny_dataset(tmp_path_factory) -> Path:
+    """A two-episode state-only LeRobotDataset with a reward column."""
+    from lerobot.datasets import LeRobotDataset
+
+    root = tmp_path_factory.mktemp("data") / "tiny"
+    scalar = {"dtype": "float32", "shape": (1,), "names": None}
+    features = {
+        "observation.state": {"dtype": "float32", "shape": (2,), "names": None},
+        "action": {"dtype": "float32", "shape": (2,), "names": None},
+        "next.reward": scalar,
+    }
+    dataset = LeRobotDataset.create("local/tiny", fps=10, features=features, root=root, use_videos=False)
+    for _ in range(2):
+        for _ in range(3):
+            dataset.add_frame(
+                {
+                    "observation.state": np.zeros(2, np.float32),
+                    "action": np.zeros(2, np.float32),
+                    "next.reward": np.ones(1, np.float32),
+                    "task": "reach",
+                }
+            )
+        dataset.save_episode()
+    dataset.finalize()
+    return root
+
+
+def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
+    result, lines = run_command(
+        "lerobot-train", "--policy.type=diffuser", "--policy.horizon=15", "--dataset.repo_id=local/x",
+        f"--dataset.root={tmp_path / 'data'}", f"--output_dir={tmp_path / 'out'}", home=tmp_path,
+    )
+    assert_one_line_error(
+        result, lines,
+        "`horizon` (15) must be a multiple of 2**len(down_dims) = 8 (the U-Net halves the time axis 3 times for "
+        "down_dims=(64, 128, 256)). Use e.g. --policy.horizon=8 or fewer --policy.down_dims.",
+    )
+    # LeRobot builds its dataset config twice while parsing, and picks a video decoder each time.
+    assert len([line for line in lines if "torchcodec" in line]) <= 1, result.stderr
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    ("flag", "sentence"),
+    [
+        ("--episodes=0", "--episodes=0 must be at least 1."),
+        ("--env.task=PickPlace", "--env.task='PickPlace' is not supported; expected one of ObstacleReach, Lift."),
+        ("--env.type=pusht", "--env.type=pusht is not known here; expected one of robosuite."),
+    ],
+)
+def test_collect_bad_flag(tmp_path, flag, sentence):
+    result, lines = run_command("lerobot-diffuser-collect", flag, f"--root={tmp_path / 'ds'}", home=tmp_path)
+    assert_one_line_error(result, lines, sentence)
+    assert not (tmp_path / "ds").exists()
+
+
+def test_collect_root_that_is_a_file(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    result, lines = run_command("lerobot-diffuser-collect", f"--root={tmp_path / 'notes.txt'}", home=tmp_path)
+    assert_one_line_error(
+        result, lines,
+        f"--root={tmp_path / 'notes.txt'} is a file; the dataset needs a folder. Pass a new folder or one holding a dataset.",
+    )
+    assert (tmp_path / "notes.txt").read_text() == "mine"
+
+
+def test_lerobot_eval_prints_the_feasibility_configs_own_message(tmp_path):
+    checkpoint = tmp_path / "checkpoint"
+    checkpoint.mkdir()
+    DiffuserConfig(device="cpu")._save_pretrained(checkpoint)
+    result, lines = run_command(
+        "lerobot-eval", f"--policy.path={checkpoint}", "--env.type=robosuite", "--policy.feasibility.fallback=hold",
+        f"--output_dir={tmp_path / 'eval'}", home=tmp_path,
+    )
+    assert_one_line_error(
+        result, lines,
+        "--policy.feasibility.fallback=hold needs --policy.feasibility.hold_action=[...] (the action that holds "
+        "position for your controller, e.g. zeros for a delta controller).",
+    )
+    assert not (tmp_path / "eval").exists()
+
+
+def test_label_returns_without_reward_type_lists_the_choices(tiny_dataset, tmp_path):
+    result, lines = run_command(
+        "lerobot-diffuser-label-returns", "--repo_id=local/tiny", f"--root={tiny_dataset}",
+        f"--output_root={tmp_path / 'out'}", home=tmp_path,
+    )
+    assert_one_line_error(result, lines, "--reward.type is required: one of dataset, sparse_success, composite.")
+    assert not (tmp_path / "out").exists()
+
+
+def test_label_returns_on_a_truncated_parquet_file_names_it(tiny_dataset, tmp_path):
+    import shutil
+
+    broken = tmp_path / "broken"
+    shutil.copytree(tiny_dataset, broken)
+    data_file = next((broken / "data").glob("*/*.parquet"))
+    data_file.write_bytes(data_file.read_bytes()[:-100])
+    result, lines = run_command(
+        "lerobot-diffuser-label-returns", "--repo_id=local/tiny", f"--root={broken}", "--reward.type=dataset",
+        f"--output_root={tmp_path / 'out'}", home=tmp_path,
+    )
+    assert_one_line_error(
+        result, lines,
+        f"{data_file} is not a readable parquet file (Parquet magic bytes not found in footer): the dataset at "
+        f"{broken} is damaged. Download it again (remove the folder and leave --root out to fetch it from the Hub) "
+        "or record it again.",
+    )
+    assert not (tmp_path / "out").exists()
+
+
+def test_damaged_datasets_are_named_with_the_file(tiny_dataset, tmp_path):
+    import json
+    import shutil
+
+    assert check_dataset_files(tiny_dataset)["total_frames"] == 6
+
+    def damaged(change) -> str:
+        root = tmp_path / f"case{len(list(tmp_path.iterdir()))}"
+        shutil.copytree(tiny_dataset, root)
+        change(root)
+        with pytest.raises(DatasetDamagedError) as error:
+            check_dataset_files(root)
+        return str(error.value).replace(str(root), "ROOT")
+
+    def rewrite_info(root, **changes):
+        info = json.loads((root / "meta/info.json").read_text())
+        (root / "meta/info.json").write_text(json.dumps({**info, **changes}))
+
+    assert damaged(lambda r: (r / "meta/info.json").write_text("{not json")).startswith(
+        "ROOT/meta/info.json is not valid JSON (Expecting property name enclosed in double quotes: line 1 column 2 (char 1))"
+    )
+    assert damaged(lambda r: rewrite_info(r, total_frames=7)).startswith(
+        "ROOT/meta/info.json says 7 frames but data/ holds 6: the dataset at ROOT is damaged."
+    )
+    assert "codebase_version v2.1" in damaged(lambda r: rewrite_info(r, codebase_version="v2.1"))
+    assert damaged(lambda r: next((r / "data").glob("*/*.parquet")).unlink()).startswith(
+        "ROOT/data/chunk-000/file-000.parquet is missing (meta/episodes refers to it)"
+    )
+    assert damaged(lambda r: (r / "meta/tasks.parquet").unlink()).startswith("ROOT/meta/tasks.parquet is missing")
+
+
+def test_logs_say_each_thing_once(tmp_path):
+    """A collection imports robosuite (whose logger used to print every warning twice)."""
+    result = subprocess.run(
+        [str(BIN / "lerobot-diffuser-collect"), "--episodes=1", "--env.obs_type=state", "--env.episode_length=2",
+         f"--root={tmp_path / 'ds'}"],
+        capture_output=True, text=True, timeout=300, env={**os.environ, "HF_LEROBOT_HOME": str(tmp_path)},
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    lines = [line for line in result.stderr.splitlines() if line.strip() and "it/s" not in line and "s/it" not in line]
+    assert len(lines) == len(set(lines)), result.stderr
+    assert "Traceback" not in result.stderr and "robosuite_models" not in result.stderr
+
+
+# --- help -------------------------------------------------------------------------------------
+
+OUR_CONFIGS = [
+    DiffuserConfig, DecisionDiffuserConfig, FeasibilityConfig, RobosuiteEnvConfig, CollectConfig, ExpertConfig,
+    LabelReturnsConfig, DatasetReward, SparseSuccessReward, CompositeReward,
+]
+
+
+def _own_fields(config_class) -> list[str]:
+    """Flags declared by a class of this package (the rest are LeRobot's); nested configs have their own."""
+    types = typing.get_type_hints(config_class)
+    names = []
+    for f in dataclasses.fields(config_class):
+        owner = next(k for k in config_class.__mro__ if f.name in vars(k).get("__annotations__", {}))
+        nested = isinstance(types[f.name], type) and (dataclasses.is_dataclass(types[f.name]) or is_choice_type(types[f.name]))
+        if owner.__module__.startswith("lerobot_diffuser") and not nested:
+            names.append(f.name)
+    return names
+
+
+@pytest.mark.parametrize("config_class", OUR_CONFIGS, ids=lambda c: c.__name__)
+def test_every_field_has_help(config_class):
+    """argparse appends "(default: ...)" to every flag with help text (not to a flag without)."""
+    from draccus.wrappers import DataclassWrapper
+    from draccus.wrappers.field_wrapper import FieldWrapper
+
+    fields = {child.name: child for child in DataclassWrapper(config_class)._children if isinstance(child, FieldWrapper)}
+    missing = [name for name in _own_fields(config_class) if not (fields[name].help or "").strip()]
+    assert not missing, f"{config_class.__name__}: no help text for {missing} (write a comment right above the field)"
+
+
+def test_lerobot_train_help_shows_our_text_for_our_flags():
+    from lerobot.configs.parser import print_scoped_help
+    from lerobot.configs.train import TrainPipelineConfig
+
+    out = io.StringIO()
+    with redirect_stdout(out):
+        print_scoped_help(TrainPipelineConfig, ["--policy.type=decision_diffuser"])
+    text = " ".join(out.getvalue().split())
+    assert "--policy.n_obs_steps int Frames of camera / state history" in text
+    assert "--policy.target_return float Return-to-go asked for at inference" in text
+    assert "--policy.condition_dropout float Probability of dropping the return condition" in text
+
+
+def test_collect_help_offers_only_robosuite(tmp_path):
+    result = subprocess.run([str(BIN / "lerobot-diffuser-collect"), "--help"], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    text = " ".join(result.stdout.split())
+    assert "--env.type {robosuite}" in text
+    assert "--episodes int Episodes the dataset holds at the end" in text and "(default: 200)" in text
+    assert "--env.task [str] The task: ObstacleReach or Lift. (default: ObstacleReach)" in text
