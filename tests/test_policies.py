@@ -231,3 +231,31 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
     # grad R = span * grad J for our J in [0, 1]: the paper's alpha per unit of raw return.
     assert seen["guide_scale"] == pytest.approx(0.1 * span) and seen["value_fn"] is not None
     assert policy.last_plan.conditioning["value_guidance"]
+
+
+def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(pusht_state_dataset):
+    policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2)
+    policy.eval()
+    observation = _observation(batch)
+    torch.manual_seed(0)
+    first = policy.select_action(dict(observation))
+    record = policy.last_plan
+    assert record.action_source == "inverse_dynamics_from_observed_state" and record.executed_steps == 1
+    # At the planning step the observed state is the plan's (inpainted) step 0: the plan's own action.
+    np.testing.assert_allclose(postprocessor(first).numpy(), record.candidate_actions[:, 0, 0], atol=1e-4)
+
+    # The robot drifted off the plan: the next action is computed from where it is, not replayed.
+    drifted = {**observation, OBS_STATE: observation[OBS_STATE] + 0.3}
+    second = policy.select_action(dict(drifted))
+    assert policy.last_plan is record and record.executed_steps == 2  # no replanning within the chunk
+    model = policy.planning_model
+    history = policy._history_batch(drifted)
+    states = torch.cat([history[OBS_STATE][:, -1], history["observation.environment_state"][:, -1]], dim=-1)
+    planned_next = policy.units.map_blocks(
+        record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 2]), inverse=False
+    )
+    expected = model.inverse_dynamics(torch.stack([states, planned_next], dim=1), model.encode(history))[:, 0]
+    torch.testing.assert_close(second, expected, rtol=1e-4, atol=1e-4)
+    open_loop = record.candidate_actions[:, 0, 1]
+    assert not np.allclose(postprocessor(second).numpy(), open_loop, atol=1e-3)
+    np.testing.assert_allclose(record.executed_actions[:, 1], postprocessor(second).numpy(), atol=1e-4)

@@ -37,6 +37,13 @@ class PlanRecord:
     chosen_index: (B,) the candidate that runs.
     executed_actions: (B, n_action_steps, action_dim) what is sent to the robot.
     timings_ms: {"encode": ..., "denoise": ..., "filter": ..., "total": ...}.
+    executed_steps: how many of `executed_actions` `select_action` has sent so far (0 right after
+        planning; n_action_steps once the chunk has run).
+    action_source: "plan" (executed_actions are the chosen plan's own actions) or
+        "inverse_dynamics_from_observed_state" (decision_diffuser: action j is computed at control
+        step j from the observed state and the plan's state j + 1, and entry j is overwritten then;
+        until it is sent it holds the action inferred from the planned pair, what it would be if
+        the robot tracked the plan exactly).
     """
 
     observation: dict[str, np.ndarray]
@@ -52,6 +59,8 @@ class PlanRecord:
     over_budget: bool = False
     resamples: int = 0
     timings_ms: dict[str, float] = field(default_factory=dict)
+    executed_steps: int = 0
+    action_source: str = "plan"
 
     @property
     def num_candidates(self) -> int:

@@ -187,6 +187,8 @@ class PlannerPolicy(PreTrainedPolicy):
             "total": 1e3 * (t_end - t_start),
         }
         self._executed_normalised = executed
+        self._chosen_states_normalised = candidates.states[rows, chosen]  # (B, H, S)
+        self._hold = torch.as_tensor(selection.hold, device=device)
         return self.last_plan
 
     @staticmethod
@@ -230,5 +232,6 @@ class PlannerPolicy(PreTrainedPolicy):
         if len(self._queues[ACTION]) == 0:
             chunk = self.predict_action_chunk(batch, **kwargs)
             self._queues[ACTION].extend(chunk.transpose(0, 1))
+        self.last_plan.executed_steps += 1
         return self._queues[ACTION].popleft()
 

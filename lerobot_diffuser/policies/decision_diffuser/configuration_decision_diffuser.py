@@ -17,8 +17,9 @@ class DecisionDiffuserConfig(PlannerConfig):
     Denoises future *states* only ([robot state, environment state] for `horizon` steps, the current
     state inpainted at step 0), conditioned on a desired return-to-go through classifier-free
     guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
-    a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, turns consecutive planned states
-    into the actions that run. Executes `n_action_steps` (<= horizon - 1) actions, then replans.
+    a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
+    each control step k from the *observed* state s_k and the plan's state s_{k+1} (as Ajay et al.
+    evaluate); after `n_action_steps` (<= horizon - 1) such steps it replans.
     Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 

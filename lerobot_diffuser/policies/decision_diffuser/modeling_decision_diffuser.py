@@ -1,5 +1,6 @@
 """Decision Diffuser (Ajay et al. 2022): denoise future states conditioned on a return-to-go with
-classifier-free guidance; an inverse-dynamics head turns consecutive planned states into actions."""
+classifier-free guidance; an inverse-dynamics head turns the observed state and the plan's next
+state into the action that runs."""
 
 import torch
 import torch.nn.functional as F  # noqa: N812
@@ -137,3 +138,27 @@ class DecisionDiffuserPolicy(PlannerPolicy):
 
     def make_model(self, config: DecisionDiffuserConfig) -> DecisionDiffuserModel:
         return DecisionDiffuserModel(config)
+
+    @torch.no_grad()
+    def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
+        """One action per call, from the *observed* state: a_k = f(s_k observed, s_{k+1} planned).
+
+        Ajay et al. compute every executed action from the current observation and the plan's next
+        state; executing the actions inferred from planned pairs would run the chunk open loop, so a
+        robot that drifts off the plan would not be corrected. Replanning stays every
+        `n_action_steps` calls (`predict_action_chunk` still returns the open-loop chunk, the
+        plan's own actions). The plan record's `executed_actions[:, k]` is overwritten with what
+        is sent at step k.
+        """
+        planned = super().select_action(batch, **kwargs)  # replans when due; the open-loop action
+        record = self.last_plan
+        step = record.executed_steps - 1
+        record.action_source = "inverse_dynamics_from_observed_state"
+        model = self.planning_model
+        history = self._history_batch(batch)
+        observed = planned_states(history, self.config)[:, -1]
+        pair = torch.stack([observed, self._chosen_states_normalised[:, step + 1]], dim=1)
+        action = model.inverse_dynamics(pair, model.encode(history))[:, 0]
+        action = torch.where(self._hold[:, None], planned, action)  # the hold fallback sends hold_action
+        record.executed_actions[:, step] = self._numpy(self.units.unnormalize(ACTION, action))
+        return action
