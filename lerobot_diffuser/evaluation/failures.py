@@ -99,7 +99,8 @@ def label_episode(summary: dict, rows: list[dict], ctx: EpisodeContext) -> tuple
     for row in plans:
         if str(row.get("status", "")).startswith("fallback"):
             reasons = [r for r in (row.get("candidate_reasons") or []) if r and r != "feasible"]
-            common = max(set(reasons), key=reasons.count) if reasons else "every filter verdict negative"
+            # most frequent reason, ties broken by the text so that a replay writes the same evidence
+            common = min(set(reasons), key=lambda r: (-reasons.count(r), r)) if reasons else "every filter verdict negative"
             return "planning", (
                 f"at step {row['step']} none of the {row['n_candidates']} candidates was feasible "
                 f"({row['status']}; most common reason: {common})"

@@ -112,6 +112,22 @@ class Harness:
                 self.notes.append(note)
             self.checkpoints[name] = {"path": str(path), "sha256": checkpoint_hash(path), "dataset_root": str(root) if root else None}
         self.max_steps = cfg.max_steps
+        self._preflight()
+
+    def _preflight(self) -> None:
+        """Refuse, before any episode, policies that cannot run on this env (features, baselines' tasks)."""
+        from lerobot_diffuser.evaluation.agents import check_features
+        from lerobot_diffuser.evaluation.baselines import ExpertAgent, MPCAgent
+
+        for name, source in self.checkpoints.items():
+            if source.get("builtin") == "mpc":
+                MPCAgent(self.cfg.mpc, self.env_task)
+            elif source.get("builtin") == "expert":
+                ExpertAgent(self.cfg.expert, self.env_task, self.cfg.env.features["action"].shape[0])
+            else:
+                from lerobot.configs.policies import PreTrainedConfig
+
+                check_features(name, PreTrainedConfig.from_pretrained(source["path"]), self.cfg.env)
 
     # ---- agents and envs ---------------------------------------------------------------------
 

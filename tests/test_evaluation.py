@@ -1,0 +1,149 @@
+"""What a user does with lerobot-diffuser-eval: a tiny trained planner next to the built-in baselines,
+on a small held-out panel, then replay, resume and Rerun; plus the refusals."""
+
+import json
+import signal
+import subprocess
+import time
+
+import pandas as pd
+import pytest
+from cli_helpers import BIN, run_cli, train_args
+
+ENV = ["--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state"]
+ARTIFACT = ("config.json", "seeds.json", "metrics.json", "episodes.parquet", "failures.json", "report.md",
+            "success_collision.png", "paths.png")
+
+
+@pytest.fixture(scope="module")
+def reach_checkpoint(tmp_path_factory):
+    """A 2-episode ObstacleReach collection (seeds 0, 1) and a diffuser trained on it for 2 steps,
+    drawing 3 candidates checked by the collision filter."""
+    from lerobot_diffuser.data.collect import CollectConfig, collect
+    from lerobot_diffuser.envs import RobosuiteEnvConfig
+
+    base = tmp_path_factory.mktemp("eval")
+    env_config = RobosuiteEnvConfig(task="ObstacleReach", obs_type="state", episode_length=40)
+    collect(CollectConfig(env=env_config, episodes=2, repo_id="local/reach_state", root=base / "data"))
+    run_cli("lerobot-train", *train_args(
+        "diffuser", base / "data", base / "train", 2, "--policy.num_candidates=3",
+        "--policy.feasibility.collision=true", repo_id="local/reach_state",
+    ))
+    return base / "train"
+
+
+def eval_args(checkpoint, out, *extra):
+    return [*ENV, f"--policies={{diffuser: {checkpoint}, mpc: builtin}}", "--seeds=[5,6]", "--max_steps=24",
+            "--perturbations=[none, horizon=10]", f"--output_dir={out}", *extra]
+
+
+def _metrics_without_latency(out):
+    rows = json.loads((out / "metrics.json").read_text())["rows"]
+    return {k: {m: v for m, v in row.items() if not m.startswith("plan_latency")} for k, row in rows.items()}
+
+
+@pytest.fixture(scope="module")
+def first_run(reach_checkpoint, tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs") / "run"
+    result = run_cli("lerobot-diffuser-eval", *eval_args(reach_checkpoint, out, "--rerun=true"))
+    assert "artifact in" in result.stdout.splitlines()[-1]
+    return out
+
+
+def test_artifact_replay_rerun_and_determinism(reach_checkpoint, first_run, tmp_path):
+    out = first_run
+    for name in ARTIFACT:
+        assert (out / name).stat().st_size > 0, name
+
+    config = json.loads((out / "config.json").read_text())
+    assert config["checkpoints"]["diffuser"]["sha256"] and config["git_commit"] is not None
+    assert config["seeds"] == [5, 6]
+    # horizon=10 is not a multiple of 2**len(down_dims)=4 for the tiny U-Net: n/a with the config's reason;
+    # and mpc has no horizon at all.
+    assert "multiple of" in config["not_applicable"]["diffuser|horizon=10"]
+    assert "mpc|horizon=10" in config["not_applicable"]
+
+    trace = pd.read_parquet(out / "episodes.parquet")
+    assert set(trace.policy) == {"diffuser", "mpc"} and set(trace.seed) == {5, 6}
+    plans = trace[(trace.policy == "diffuser") & trace.planned]
+    assert len(plans) and (plans.n_candidates == 3).all()
+    # The harness handed the planner the live scene: every candidate has a collision verdict.
+    assert all(reason != "unchecked" for reasons in plans.candidate_reasons for reason in reasons)
+    metrics = json.loads((out / "metrics.json").read_text())["rows"]
+    assert metrics["diffuser|none"]["n_episodes"] == 2 and metrics["diffuser|none"]["success_rate"]["low"] is not None
+    failures = json.loads((out / "failures.json").read_text())
+    assert all(f["label"] in ("perception", "representation", "dynamics", "planning", "control", "data_coverage",
+                              "timing", "evaluation") and f["evidence"] for f in failures)
+    assert "## Postmortem" in (out / "report.md").read_text()
+
+    # --replay re-renders the report from the artifact alone.
+    report = (out / "report.md").read_text()
+    (out / "report.md").unlink()
+    (out / "metrics.json").unlink()
+    run_cli("lerobot-diffuser-eval", f"--replay={out}")
+    assert (out / "report.md").read_text() == report
+
+    # The .rrd is valid and holds candidate and chosen plans, read back with rerun's own reader.
+    subprocess.run([str(BIN / "rerun"), "rrd", "verify", str(out / "rollouts.rrd")], check=True, capture_output=True)
+    from rerun.experimental import RrdReader
+
+    entities = str(RrdReader(str(out / "rollouts.rrd")).store().schema())
+    assert "/diffuser/none/seed_5/plan/candidates" in entities
+    assert "/diffuser/none/seed_5/plan/chosen" in entities
+    assert "/mpc/none/seed_6/executed_path" in entities
+
+    # The same panel, checkpoint and config give the same metrics (latency is wall-clock, not compared).
+    again = tmp_path / "again"
+    run_cli("lerobot-diffuser-eval", *eval_args(reach_checkpoint, again))
+    assert _metrics_without_latency(again) == _metrics_without_latency(out)
+
+
+def test_interrupted_run_leaves_an_artifact_and_resume_completes_it(reach_checkpoint, first_run, tmp_path):
+    full = first_run
+    out = tmp_path / "interrupted"
+    process = subprocess.Popen([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, out)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 300
+    while time.time() < deadline and len(list((out / "parts").glob("*.parquet"))) < 1 and process.poll() is None:
+        time.sleep(0.2)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=120)
+    if process.returncode != 0:  # it may have finished first on a fast machine
+        assert "--resume=true" in stderr.strip().splitlines()[-1]
+        assert json.loads((out / "metrics.json").read_text())["rows"]
+    run_cli("lerobot-diffuser-eval", *eval_args(reach_checkpoint, out, "--resume=true"))
+    assert _metrics_without_latency(out) == _metrics_without_latency(full)
+
+    # A changed config is refused on --resume; an existing folder without either flag too.
+    changed = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, out, "--resume=true",
+                              "--max_steps=10")], capture_output=True, text=True)
+    assert changed.returncode == 2 and "max_steps" in changed.stderr.strip().splitlines()[-1]
+    again = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, out)],
+                           capture_output=True, text=True)
+    assert again.returncode == 2 and "--overwrite=true" in again.stderr.strip().splitlines()[-1]
+
+
+@pytest.mark.parametrize(
+    ("flags", "expected"),
+    [
+        (["--seeds=0:2"], "were used to collect the training data"),
+        (["--env.task=Lift"], "observation.environment_state is (6,) in the checkpoint but (7,) in the env"),
+        (["--perturbations=[warp_drive]"], "unknown perturbation 'warp_drive'"),
+    ],
+)
+def test_bad_inputs_are_refused_before_any_episode(reach_checkpoint, tmp_path, flags, expected):
+    out = tmp_path / "refused"
+    base = [a for a in eval_args(reach_checkpoint, out) if not any(a.startswith(f.split("=")[0] + "=") for f in flags)]
+    result = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *base, *flags], capture_output=True, text=True)
+    assert result.returncode == 2, result.stderr[-2000:]
+    assert expected in result.stderr.strip().splitlines()[-1]
+    assert not (out / "parts").exists() or not any((out / "parts").iterdir())
+
+
+def test_mpc_reaches_the_target_on_most_seeds(tmp_path):
+    out = tmp_path / "mpc"
+    run_cli("lerobot-diffuser-eval", *ENV, "--policies={mpc: builtin, expert: builtin}", "--seeds=[100,101,102,103]",
+            f"--output_dir={out}")
+    rows = json.loads((out / "metrics.json").read_text())["rows"]
+    assert rows["mpc|none"]["success_rate"]["value"] >= 0.75
+    assert rows["expert|none"]["success_rate"]["value"] >= 0.75
