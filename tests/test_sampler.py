@@ -177,3 +177,42 @@ def test_raising_guide_scale_raises_the_value_of_plans_and_keeps_the_inpainting(
         assert torch.all(out[:, :, 0] == -0.3) and torch.all(out[:, :, -1, 2] == -0.3)
     # The dims the value ignores keep their unguided spread (the plan is still drawn, not collapsed).
     assert outs[-1][0, :, 1:-1, 1].std() > 0.5 * outs[0][0, :, 1:-1, 1].std()
+
+
+def _two_mode_denoiser(scheduler, mode: float = 0.6, mode_std: float = 0.1):
+    """The exact epsilon predictor for data whose every entry is +-mode (equal odds) plus N(0, mode_std^2)."""
+
+    def denoise_fn(x_t, t, condition, drop):
+        alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
+        variance = alpha_bar * mode_std**2 + 1 - alpha_bar
+        centres = (-mode, mode)
+        weights = torch.softmax(torch.stack([-((x_t - alpha_bar.sqrt() * c) ** 2) / (2 * variance) for c in centres]), dim=0)
+        x0 = sum(w * (c + alpha_bar.sqrt() * mode_std**2 * (x_t - alpha_bar.sqrt() * c) / variance) for w, c in zip(weights, centres, strict=True))
+        return (x_t - alpha_bar.sqrt() * x0) / (1 - alpha_bar).sqrt()
+
+    return denoise_fn
+
+
+def test_decision_diffusers_default_low_temperature_concentrates_plans_on_the_modes():
+    # Ajay et al. scale DDPM's noise by 0.5 at every step. With DDIM eta=0 only the initial noise
+    # was scaled, which left more samples between the modes, not fewer.
+    from lerobot_diffuser.policies.common.sampler import make_noise_scheduler
+    from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+
+    config = DecisionDiffuserConfig()
+    scheduler = make_noise_scheduler(config)
+
+    def draw(temperature):
+        out = sample(
+            _two_mode_denoiser(scheduler), scheduler, {"c": torch.zeros(1, 1)}, (H, D), batch_size=1,
+            num_inference_steps=config.num_inference_steps, num_candidates=256, temperature=temperature,
+            eta=config.ddim_eta, generator=torch.Generator().manual_seed(0),
+        )
+        distance_to_mode = (out.abs() - 0.6).abs().mean()
+        between_modes = (out.abs() < 0.3).float().mean()
+        return distance_to_mode, between_modes
+
+    (cold_distance, cold_between), (warm_distance, warm_between) = draw(config.sampling_temperature), draw(1.0)
+    assert config.sampling_temperature < 1.0
+    assert cold_distance < 0.85 * warm_distance
+    assert cold_between <= warm_between + 0.002

@@ -33,6 +33,15 @@ class DecisionDiffuserConfig(PlannerConfig):
             the unconditional model used by classifier-free guidance (paper: 0.25).
         guidance_weight: classifier-free guidance weight w, eps = eps_u + w (eps_c - eps_u) (default 1.2).
         sampling_temperature: scales the initial and injected noise (paper: 0.5).
+        ddim_eta / num_inference_steps: DD's own defaults 1.0 and 20 (Diffuser's: 0 and 10). The
+            paper's low temperature scales DDPM's noise at every step; with eta = 0 DDIM injects
+            none, so 0.5 scaled only the initial noise, which on a two-mode problem with the exact
+            denoiser *doubled* the samples left between the modes (0.031 -> 0.059 at 10 steps)
+            instead of concentrating them. eta = 1 injects DDPM's posterior noise at every step;
+            with 20 (of 100) steps, 0.5 then concentrates samples on the modes (mean distance to
+            the mode 0.058 -> 0.043, none left between them); at 10 steps it does not yet. Twice
+            the planning time of 10 steps; `--policy.ddim_eta=0 --policy.num_inference_steps=10
+            --policy.sampling_temperature=1.0` is the fast setting without low temperature.
         return_spec / return_discount / return_normalisation: recorded from the labelled dataset's
             `meta/returns.json` at training time, so that a checkpoint says what `target_return` means.
 
@@ -80,6 +89,11 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_hidden_dim: int = 256
     # Weight of the inverse-dynamics loss next to the diffusion loss.
     inverse_dynamics_weight: float = 1.0
+
+    # DDIM stochasticity; 1 = DDPM's noise at every step, which sampling_temperature scales as the paper's sampler does (default 1.0).
+    ddim_eta: float = 1.0
+    # Reverse steps at planning time; 20 of 100 lets the low temperature concentrate plans (default 20).
+    num_inference_steps: int | None = 20
 
     def __post_init__(self):
         super().__post_init__()
