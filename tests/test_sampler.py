@@ -216,3 +216,24 @@ def test_decision_diffusers_default_low_temperature_concentrates_plans_on_the_mo
     assert config.sampling_temperature < 1.0
     assert cold_distance < 0.85 * warm_distance
     assert cold_between <= warm_between + 0.002
+
+
+def test_the_planners_first_reverse_step_starts_from_pure_noise():
+    # diffusers' default "leading" spacing visits 90, 80, ..., 0 of 100: pure noise handed to the
+    # model as t = 90. The planners' schedulers visit 99, ..., 9, as the papers' DDPM starts at T - 1.
+    from lerobot_diffuser.policies.common.sampler import make_noise_scheduler
+    from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+    from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
+
+    for config in (DiffuserConfig(), DecisionDiffuserConfig(), DiffuserConfig(noise_scheduler_type="DDPM")):
+        scheduler = make_noise_scheduler(config)
+        seen = []
+
+        def denoise_fn(x_t, t, condition, drop):
+            seen.append(int(t[0]))
+            return torch.zeros_like(x_t)
+
+        sample(denoise_fn, scheduler, {"c": torch.zeros(1, 1)}, (H, D), batch_size=1, num_inference_steps=config.num_inference_steps)
+        assert seen[0] == config.num_train_timesteps - 1, (config.noise_scheduler_type, seen)
+        assert scheduler.alphas_cumprod[seen[0]] < 1e-5  # no signal left: the initial draw is what it should be
+        assert len(seen) == config.num_inference_steps and seen == sorted(seen, reverse=True)

@@ -76,6 +76,8 @@ class PlannerConfig(DiffusionConfig):
     ema_decay: float | None = 0.995
     # Optimiser steps during which the average copies the weights before it starts averaging (Janner et al.'s step_start_ema; default 2000).
     ema_start_step: int = 2000
+    # Which training timesteps the reverse steps visit: "trailing" starts from pure noise at t = num_train_timesteps - 1; diffusers' "leading" starts at 90 of 100 (default "trailing").
+    timestep_spacing: str = "trailing"
 
     def __post_init__(self):
         downsampling = 2 ** len(self.down_dims)
@@ -105,6 +107,11 @@ class PlannerConfig(DiffusionConfig):
             )
         if self.ema_start_step < 0:
             raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")
+        if self.timestep_spacing not in ("trailing", "leading", "linspace"):
+            raise ValueError(
+                f"`timestep_spacing` must be 'trailing', 'leading' or 'linspace' (diffusers' names), got "
+                f"{self.timestep_spacing!r}. 'trailing' (the default) starts sampling from pure noise."
+            )
 
     def validate_features(self) -> None:
         # Diffusion Policy requires a camera or an environment state; planners also run state-only

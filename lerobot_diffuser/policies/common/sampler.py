@@ -49,7 +49,14 @@ def apply_inpainting(sample: Tensor, inpaint_mask: Tensor | None, inpaint_values
 
 
 def make_noise_scheduler(config) -> DDPMScheduler | DDIMScheduler:
-    """diffusers' DDPM or DDIM scheduler from a planner config, through LeRobot's own factory."""
+    """diffusers' DDPM or DDIM scheduler from a planner config, through LeRobot's own factory.
+
+    `timestep_spacing="trailing"` by default: with diffusers' "leading", 10 DDIM steps over 100
+    visit t = 90, 80, ..., 0, so the first step hands the model pure noise labelled t = 90 (where
+    the forward process still keeps sqrt(abar) = 0.14 of the signal) and no step starts at the
+    pure-noise end the model was trained on; "trailing" visits 99, 89, ..., 9 (Lin et al. 2024,
+    "Common Diffusion Noise Schedules and Sample Steps are Flawed").
+    """
     return _make_noise_scheduler(
         config.noise_scheduler_type,
         num_train_timesteps=config.num_train_timesteps,
@@ -59,6 +66,7 @@ def make_noise_scheduler(config) -> DDPMScheduler | DDIMScheduler:
         clip_sample=config.clip_sample,
         clip_sample_range=config.clip_sample_range,
         prediction_type=config.prediction_type,
+        timestep_spacing=config.timestep_spacing,
     )
 
 

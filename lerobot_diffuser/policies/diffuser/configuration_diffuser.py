@@ -43,6 +43,9 @@ class DiffuserConfig(PlannerConfig):
         num_train_timesteps: forward-process steps (default 100).
         num_inference_steps: reverse steps at planning time (default 10).
         ddim_eta: DDIM stochasticity, 0 = deterministic (default 0).
+        timestep_spacing: which training timesteps the reverse steps visit (diffusers' names):
+            "trailing" (default) = 99, 89, ..., 9 for 10 of 100, so the first step starts from pure
+            noise as the paper's DDPM does; "leading" = 90, 80, ..., 0 (diffusers' default).
         sampling_temperature: scales the initial and injected noise (default 1.0).
         action_weight: loss weight of the first planned action (paper: 10).
         do_mask_loss_for_padding: zero loss on actions padded past the episode end (default True).
