@@ -2,7 +2,8 @@
 
 Same run, same process, same thread count, so the ratios hold on a shared noisy machine.
 Setting (issue 2): one 84x84 camera, 9-d state, 7-d action, horizon 16, n_obs_steps 2, DDIM with
-10 inference steps, no pretrained backbone; compared at matched `down_dims`.
+10 inference steps (Decision Diffuser: its own default, 20 with eta = 1, for its low temperature),
+no pretrained backbone; compared at matched `down_dims`.
 
     python benchmarks/bench_planning.py [--repeats 30] [--threads 2] [--json out.json]
 """
@@ -139,8 +140,8 @@ def main():
     variants = [
         ("diffusion_policy", "diffusion", {}),
         ("diffuser", "diffuser", {}),
-        ("diffuser+value_guidance", "diffuser", {"train_value": True}),
-        ("decision_diffuser (CFG w=1.2)", "decision_diffuser", {}),
+        ("diffuser+value_guidance", "diffuser", {"train_value": True, "guide_scale": 0.1}),
+        ("decision_diffuser (CFG w=1.2, 20 st)", "decision_diffuser", {}),
     ]
     for down_dims in [(64, 128, 256), (128, 256, 512)]:
         policies = {label: make(kind, down_dims, **overrides) for label, kind, overrides in variants}
