@@ -1,22 +1,22 @@
-"""`make demo`: from nothing to two trained planners evaluated in closed loop, offline, on a CPU.
+"""`make demo`: from nothing to trained planners compared in closed loop, offline, on a CPU.
 
-The source document's scenario: reach a target behind an obstacle (robosuite ObstacleReach);
-the straight path clips the obstacle, the safe paths go over or around it.
+The task: reach a target behind an obstacle (robosuite ObstacleReach); the straight path clips
+the obstacle, the safe paths go over or around it. A short version of the full loop:
 
-1. `lerobot-diffuser-collect`: scripted multimodal demonstrations into a LeRobotDataset.
+1. `lerobot-diffuser-collect`: scripted multimodal demonstrations (camera + state) into a LeRobotDataset.
 2. `lerobot-diffuser-label-returns`: sparse success, time penalty and collision penalty.
-3. `lerobot-train` of `diffuser` and `decision_diffuser` on the labelled dataset.
-4. `lerobot-eval --env.type=robosuite --env.task=ObstacleReach` of both.
+3. `lerobot-train` of `diffuser`, `decision_diffuser` and LeRobot's `diffusion` on the labelled dataset.
+4. `lerobot-diffuser-eval`: the three next to the `mpc` and `expert` baselines on a few held-out
+   seeds, unperturbed and with observation noise, with a Rerun recording of every rollout and plan.
 
 Everything goes under `outputs/demo/` (or --output_dir), with each command's log. The sizes fit
 a 2-core CPU in minutes: the point is the pipeline, not the score (a few hundred training steps
 do not make a good planner).
 
-    python -m lerobot_diffuser.demo [--output_dir outputs/demo] [--episodes 16] [--steps 150]
+    python -m lerobot_diffuser.demo [--output_dir outputs/demo] [--episodes 16] [--steps 150] [--seeds 3]
 """
 
 import argparse
-import json
 import os
 import shutil
 import subprocess
@@ -36,12 +36,19 @@ def run(command: list[str], log: Path) -> None:
         raise SystemExit(f"demo step failed ({Path(command[0]).name} exited {result.returncode}); log: {log}\n{log.read_text()[-3000:]}")
 
 
+SMALL_PLANNER = ["--policy.down_dims=[32,64]", "--policy.horizon=8", "--policy.n_action_steps=4",
+                 "--policy.spatial_softmax_num_keypoints=16"]
+# LeRobot's Diffusion Policy at the planners' size and sampler (DDIM, 10 steps), so that the rows compare methods.
+SMALL_DIFFUSION = [*SMALL_PLANNER, "--policy.drop_n_last_frames=3", "--policy.noise_scheduler_type=DDIM",
+                   "--policy.num_inference_steps=10", "--policy.diffusion_step_embed_dim=64"]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--output_dir", default="outputs/demo")
     parser.add_argument("--episodes", type=int, default=16)
     parser.add_argument("--steps", type=int, default=150)
-    parser.add_argument("--eval_episodes", type=int, default=2)
+    parser.add_argument("--seeds", type=int, default=3, help="held-out evaluation seeds (from the `test` panel)")
     args = parser.parse_args()
 
     out = Path(args.output_dir).resolve()
@@ -60,28 +67,34 @@ def main() -> None:
          "--reward.success_bonus=1.0", "--reward.time_penalty=0.01", "--reward.collision_penalty=0.5",
          "--discount=0.99"], out / "label.log")
 
-    results = {}
-    for policy_type in ("diffuser", "decision_diffuser"):
+    checkpoints = {}
+    for policy_type in ("decision_diffuser", "diffuser", "diffusion"):
         train_dir = out / f"train_{policy_type}"
+        extra = SMALL_DIFFUSION if policy_type == "diffusion" else [*SMALL_PLANNER, "--policy.num_candidates=4"]
         print(f"[3/4] lerobot-train --policy.type={policy_type} ({args.steps} steps)", flush=True)
         run([str(BIN / "lerobot-train"), f"--policy.type={policy_type}", "--dataset.repo_id=local/obstacle_reach_rtg",
-             f"--dataset.root={labelled}", "--policy.push_to_hub=false", "--policy.device=cpu",
-             "--policy.down_dims=[32,64]", "--policy.horizon=8", "--policy.n_action_steps=4",
-             "--policy.spatial_softmax_num_keypoints=16", "--policy.num_candidates=4", f"--steps={args.steps}",
-             "--batch_size=8", "--num_workers=0", f"--save_freq={args.steps}", "--log_freq=50",
+             f"--dataset.root={labelled}", "--policy.push_to_hub=false", "--policy.device=cpu", *extra,
+             f"--steps={args.steps}", "--batch_size=8", "--num_workers=0", f"--save_freq={args.steps}", "--log_freq=50",
              "--wandb.enable=false", f"--output_dir={train_dir}"], out / f"train_{policy_type}.log")
-        eval_dir = out / f"eval_{policy_type}"
-        print(f"[4/4] lerobot-eval --env.task=ObstacleReach ({args.eval_episodes} episodes)", flush=True)
-        run([str(BIN / "lerobot-eval"), f"--policy.path={train_dir / 'checkpoints' / 'last' / 'pretrained_model'}",
-             *TASK, "--env.episode_length=80", f"--eval.n_episodes={args.eval_episodes}", "--eval.batch_size=1",
-             "--policy.device=cpu", f"--output_dir={eval_dir}"], out / f"eval_{policy_type}.log")
-        results[policy_type] = json.loads((eval_dir / "eval_info.json").read_text())["overall"]
+        checkpoints[policy_type] = train_dir / "checkpoints" / "last" / "pretrained_model"
 
-    print(f"\ndemo finished in {time.time() - start:.0f}s; everything is in {out}/")
-    print(f"{'policy':20s} {'episodes':>8s} {'success %':>10s} {'avg sum reward':>15s}  video")
-    for policy_type, overall in results.items():
-        videos = overall.get("video_paths") or ["-"]
-        print(f"{policy_type:20s} {overall['n_episodes']:8d} {overall['pc_success']:10.1f} {overall['avg_sum_reward']:15.3f}  {videos[0]}")
+    eval_dir = out / "eval"
+    policies = ", ".join(f"{name}: {path}" for name, path in checkpoints.items())
+    seeds = ",".join(str(1_000_000 + i) for i in range(args.seeds))
+    print(f"[4/4] lerobot-diffuser-eval: 3 trained policies + mpc + expert, {args.seeds} held-out seeds, "
+          "with and without observation noise, Rerun on", flush=True)
+    run([str(BIN / "lerobot-diffuser-eval"), *TASK, "--env.episode_length=80",
+         f"--policies={{{policies}, mpc: builtin, expert: builtin}}", f"--seeds=[{seeds}]",
+         "--perturbations=[none, obs_noise=0.02]", "--rerun=true", f"--output_dir={eval_dir}"], out / "eval.log")
+
+    print(f"\ndemo finished in {time.time() - start:.0f}s; everything is in {out}/\n")
+    from lerobot_diffuser.evaluation.report import summary_table
+
+    print(summary_table(eval_dir))
+    print(f"\nreport:  {eval_dir / 'report.md'}")
+    print(f"plots:   {eval_dir / 'success_collision.png'}, {eval_dir / 'paths.png'}")
+    print(f"rerun:   {eval_dir / 'rollouts.rrd'}   (open with: rerun {eval_dir / 'rollouts.rrd'})")
+    print(f"dataset: lerobot-dataset-viz --repo-id local/obstacle_reach --root {raw} --episode-index 0")
 
 
 if __name__ == "__main__":

@@ -147,3 +147,15 @@ def test_mpc_reaches_the_target_on_most_seeds(tmp_path):
     rows = json.loads((out / "metrics.json").read_text())["rows"]
     assert rows["mpc|none"]["success_rate"]["value"] >= 0.75
     assert rows["expert|none"]["success_rate"]["value"] >= 0.75
+
+
+def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):
+    """Any env LeRobot makes: pusht has success but no collision signal, so collision metrics are n/a."""
+    run_cli("lerobot-train", *train_args("decision_diffuser", pusht_state_dataset, tmp_path / "train", 2))
+    out = tmp_path / "eval"
+    run_cli("lerobot-diffuser-eval", "--env.type=pusht", "--env.obs_type=environment_state_agent_pos",
+            f"--policies={{dd: {tmp_path / 'train'}}}", "--seeds=[7]", "--max_steps=10", f"--output_dir={out}")
+    row = json.loads((out / "metrics.json").read_text())["rows"]["dd|none"]
+    assert row["n_episodes"] == 1 and row["success_rate"]["value"] is not None
+    assert row["collision_rate"]["value"] is None
+    assert "pusht" in (out / "report.md").read_text()

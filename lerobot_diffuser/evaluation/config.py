@@ -16,13 +16,14 @@ from pathlib import Path
 
 from lerobot.envs.configs import EnvConfig
 
+from lerobot_diffuser.cli import UserInputError
 from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
 
 BUILTIN = "builtin"
 BUILTIN_POLICIES = ("mpc", "expert")
 
 
-class EvaluationError(ValueError):
+class EvaluationError(UserInputError, ValueError):
     """A mistake in the evaluation's inputs: the message names the input, what was expected and the fix."""
 
 
@@ -82,7 +83,7 @@ class EvalConfig:
     """Flags of lerobot-diffuser-eval (closed-loop evaluation over one shared seed panel)."""
 
     # The task: any --env.type LeRobot can make (robosuite tasks and pusht are tested); default robosuite ObstacleReach.
-    env: EnvConfig = field(default_factory=lambda: RobosuiteEnvConfig(obs_type="state"))
+    env: EnvConfig = field(default_factory=RobosuiteEnvConfig)
     # Row name -> LeRobot checkpoint folder (pretrained_model, or a lerobot-train output_dir), or "builtin" for mpc / expert.
     policies: dict[str, str] = field(default_factory=dict)
     # Seed panel: "test" (1000000:1000050), "validation" (2000000:2000050), "A:B", or a list "[1,5,9]" (default test).

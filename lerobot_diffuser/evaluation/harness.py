@@ -32,6 +32,7 @@ from pathlib import Path
 import draccus
 import numpy as np
 
+from lerobot_diffuser.cli import exit_on_user_error
 from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig, EvaluationError
 from lerobot_diffuser.evaluation.panel import check_disjoint, parse_seed_panel
 from lerobot_diffuser.evaluation.perturbations import Perturbation, check_applicable, parse_perturbation
@@ -158,6 +159,7 @@ class Harness:
     def run_episode(self, agent, env, policy: str, perturbation: Perturbation, seed: int, logger) -> list[dict]:
         rows: list[dict] = []
         rng = perturbation.rng(seed)
+        started = time.perf_counter()
         step, executed_history = 0, []
         try:
             observation, _ = env.reset(seed=seed)
@@ -199,6 +201,8 @@ class Harness:
             row = _step_row(policy, perturbation, seed, step, {}, None, 0.0, {})
             row.update(_plan_fields(None), planned=False, plan_latency_ms=float("nan"), scene="", error=error)
             rows.append(row)
+        for row in rows:  # the episode's wall time (reset, policy, env, traces, Rerun): what the benchmark reads
+            row["episode_wall_s"] = time.perf_counter() - started
         return rows
 
     # ---- the run -----------------------------------------------------------------------------
@@ -419,6 +423,7 @@ def replay(path: Path) -> Path:
     return finalize(path, merge_parts=False)
 
 
+@exit_on_user_error
 def main() -> None:
     from lerobot.configs import parser
 
@@ -427,11 +432,7 @@ def main() -> None:
         return replay(cfg.replay) if cfg.replay is not None else Harness(cfg).run()
 
     logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
-    try:
-        out = _cli()
-    except EvaluationError as error:
-        print(f"error: {error}", file=sys.stderr)
-        sys.exit(2)
+    out = _cli()
     from lerobot_diffuser.evaluation.report import summary_table
 
     print(summary_table(out))
