@@ -21,6 +21,13 @@ def test_train_configs_parse_as_lerobot_train_configs(path):
     assert cfg.policy.push_to_hub is False and cfg.policy.pretrained_backbone_weights is None  # offline-safe
 
 
+def test_baselines_eval_config_parses():
+    from lerobot_diffuser.evaluation.config import EvalConfig
+
+    cfg = draccus.parse(EvalConfig, str(CONFIGS / "eval" / "baselines.yaml"), args=[])
+    assert set(cfg.policies.values()) == {"builtin"} and cfg.seeds == "test"
+
+
 def test_eval_config_parses_and_names_every_trained_row():
     from lerobot_diffuser.evaluation.config import EvalConfig
     from lerobot_diffuser.evaluation.panel import parse_seed_panel

@@ -150,7 +150,7 @@ def label_episode(summary: dict, rows: list[dict], ctx: EpisodeContext) -> tuple
                     f"{drift:.3f} (tolerance {ctx.representation_tolerance})"
                 )
 
-    for row, following in zip(plans, plans[1:] + [None]):
+    for row, following in zip(plans, plans[1:] + [None], strict=True):
         # Only the part of a plan that ran before the next plan counts.
         until = following["step"] - 1 if following is not None else rows[-1]["step"]
         error, error_step = _tracking_error(rows, row, until)

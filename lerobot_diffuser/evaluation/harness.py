@@ -18,6 +18,7 @@ episode takes one to a few seconds here, so a 50-seed panel of one policy takes 
 """
 
 
+import dataclasses
 import json
 import logging
 import shutil
@@ -25,7 +26,6 @@ import subprocess
 import sys
 import time
 import traceback
-from dataclasses import asdict
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
@@ -138,7 +138,10 @@ class Harness:
 
         source = self.checkpoints[name]
         if source.get("builtin") == "mpc":
-            return MPCAgent(self.cfg.mpc, self.env_task)
+            mpc = self.cfg.mpc
+            if perturbation.kind == "n_action_steps":  # MPC's own chunk length
+                mpc = dataclasses.replace(mpc, execute_steps=int(perturbation.value))
+            return MPCAgent(mpc, self.env_task)
         if source.get("builtin") == "expert":
             return ExpertAgent(self.cfg.expert, self.env_task, action_dim)
         return LeRobotAgent(name, Path(source["path"]), self.cfg.env, self.cfg.device, perturbation.policy_overrides())

@@ -149,6 +149,11 @@ def _table(lines: list[list[str]]) -> str:
     return head + "".join("| " + " | ".join(cells) + " |\n" for cells in lines)
 
 
+def _delta(row: dict, base: dict, metric: str) -> str:
+    a, b = row[metric]["value"], base[metric]["value"]
+    return "n/a" if a is None or b is None else f"{100 * (a - b):+.0f}"
+
+
 def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
     rows, na = metrics["rows"], metrics["not_applicable"]
     seeds = config["seeds"]
@@ -182,10 +187,8 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
         base = rows.get(f"{row['policy']}|none")
         if row["perturbation"] == "none" or base is None:
             continue
-        def delta(metric):
-            a, b = row[metric]["value"], base[metric]["value"]
-            return "n/a" if a is None or b is None else f"{100 * (a - b):+.0f}"
-        lines.append(f"| {row['policy']} | {row['perturbation']} | {delta('success_rate')} | {delta('collision_rate')} |")
+        lines.append(f"| {row['policy']} | {row['perturbation']} | {_delta(row, base, 'success_rate')} | "
+                     f"{_delta(row, base, 'collision_rate')} |")
     lines.append("\n## Postmortem: failed episodes by label\n")
     if not failures:
         lines.append("No episode failed.")
@@ -223,7 +226,6 @@ def plot(out: Path, config: dict, metrics: dict, by_episode: dict) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = list(metrics["rows"].values())
     perturbations = config["perturbations"]
     policies = list(config["config"]["policies"])
     fig, axes = plt.subplots(1, 2, figsize=(max(8, 1.6 * len(policies) * len(perturbations)), 4))
