@@ -1,4 +1,4 @@
-"""The from-scratch NumPy DDIM chunk denoiser of the source document (its "Worked Example").
+"""A from-scratch NumPy DDIM chunk denoiser: the worked example behind the library's sampler.
 
 It denoises an action chunk of shape (H, A) from Gaussian noise over T DDIM steps, conditioning
 every step on one fixed observation embedding, then executes the first k actions. The denoiser is
@@ -7,9 +7,9 @@ rule; `tests/test_probe.py` checks that the library's sampler (diffusers' DDIMSc
 `lerobot_diffuser.policies.common.sampler.sample`) gives the same chunk for the same denoiser and
 schedule.
 
-One correction to the seed: it builds `abar = np.linspace(0.95, 0.02, T)[::-1]`, which makes
-alpha-bar *increase* with t (t = T-1 would be the cleanest step), the opposite of its own comment
-("clean -> noisy") and of DDPM/DDIM. With its stand-in denoiser the result happens to be the same
+A slip to avoid: `abar = np.linspace(0.95, 0.02, T)[::-1]` makes alpha-bar *increase* with t
+(t = T-1 would be the cleanest step), the opposite of "clean -> noisy" and of DDPM/DDIM. With the
+stand-in denoiser below the result happens to be the same
 (the stand-in's x0 estimate is exact at any noise level), but for a real denoiser it is not. Here
 alpha-bar decreases with t: index 0 is the cleanest step, T-1 the noisiest.
 

@@ -49,7 +49,7 @@ def test_probe_prints_the_seed_result(capsys):
 
 @pytest.mark.parametrize("scale", [1.0, 0.7])
 def test_library_sampler_matches_numpy_probe(scale):
-    # scale=1.0 is the seed's stand-in (its x0 estimate is exact, so every path ends on the target);
+    # scale=1.0 is the probe's stand-in (its x0 estimate is exact, so every path ends on the target);
     # scale=0.7 under-predicts the noise, so intermediate DDIM steps matter and a wrong update rule,
     # schedule direction or timestep order would show up as a different chunk.
     def eps_theta(a_t, t, observation):

@@ -1,7 +1,7 @@
 """ObstacleReach: bring the gripper to a target on the far side of an obstacle (a robosuite task).
 
-The scenario from the project's source document: "the shortest geometric path often clips the
-table edge". A Panda on robosuite's standard table starts with its gripper on the near side of a
+The scenario that motivates planning with feasibility checks: the shortest geometric path clips
+an obstacle. A Panda on robosuite's standard table starts with its gripper on the near side of a
 wall-like box standing on the table; the target (a green, non-colliding ball) floats just above
 the table on the far side. The straight line from start to target goes through the wall; safe
 paths go over it or around either end.

@@ -1,4 +1,4 @@
-"""The plan record: what every planning step leaves behind (DESIGN.md, "The plan record").
+"""The plan record: what every planning step leaves behind (docs/ARCHITECTURE.md, "The plan record").
 
 The policy fills one per planning step and keeps the latest as `policy.last_plan`; evaluation and
 the Rerun logging read it. Nothing else keeps this information in another shape.

@@ -20,7 +20,7 @@ def make_temporal_unet(config: PlannerConfig, transition_dim: int, global_cond_d
     """LeRobot's Diffusion Policy U-Net over `transition_dim` channels per step.
 
     Its channel count comes from `config.action_feature`, so it is built from a copy of the
-    config whose action feature has the trajectory's width (DESIGN.md).
+    config whose action feature has the trajectory's width.
     """
     unet_config = dataclasses.replace(
         config, output_features={ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(transition_dim,))}
