@@ -169,11 +169,14 @@ def _decode_choice_class(cls, raw_value, path=()):
 
 
 def _parse_known_args(self, args=None, namespace=None, *, is_parse_args=False):
+    if not getattr(self.parser, "exit_on_error", True):
+        return _draccus_parse_known_args(self, args, namespace, is_parse_args=is_parse_args)
+    # argparse's own errors (an unknown flag, a value outside --x.type's choices) print the whole
+    # usage first, hundreds of lines for lerobot-train; the sentence is enough.
+    self.parser.error = fail
     try:
         return _draccus_parse_known_args(self, args, namespace, is_parse_args=is_parse_args)
     except ParsingError as error:
-        if not getattr(self.parser, "exit_on_error", True):
-            raise
         fail(user_message(error))
 
 

@@ -86,8 +86,8 @@ def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
     ("flag", "sentence"),
     [
         ("--episodes=0", "--episodes=0 must be at least 1."),
-        ("--env.task=PickPlace", "--env.task='PickPlace' is not supported; expected one of ObstacleReach, Lift."),
-        ("--env.type=pusht", "--env.type=pusht is not known here; expected one of robosuite."),
+        ("--env.task=PickPlace", "--env.task='PickPlace' is not supported; expected one of Lift, ObstacleReach."),
+        ("--env.type=pusht", "argument --env.type: invalid choice: 'pusht' (choose from 'robosuite')"),
     ],
 )
 def test_collect_bad_flag(tmp_path, flag, sentence):

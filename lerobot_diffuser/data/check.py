@@ -104,4 +104,6 @@ def _damaged(fix: str, root: Path, file: str | Path, problem: str) -> DatasetDam
 
 
 def _first_line(error: BaseException) -> str:
-    return str(error).strip().splitlines()[0].rstrip(".") if str(error).strip() else type(error).__name__
+    """The first sentence of an error's message, e.g. "Parquet magic bytes not found in footer"."""
+    text = str(error).strip()
+    return text.splitlines()[0].split(". ")[0].rstrip(".") if text else type(error).__name__

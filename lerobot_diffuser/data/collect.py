@@ -291,8 +291,9 @@ def collect(cfg: CollectConfig) -> LeRobotDataset:
     features = dataset_features(cfg.env, cfg.use_videos)
     has_cameras = any(ft["dtype"] in ("image", "video") for ft in features.values())
     threads = cfg.image_writer_threads if has_cameras else 0
+    # Collection encodes and never decodes: naming the decoder spares LeRobot's torchcodec probe.
     if resuming:
-        dataset = LeRobotDataset.resume(cfg.repo_id, root=root, image_writer_threads=threads)
+        dataset = LeRobotDataset.resume(cfg.repo_id, root=root, image_writer_threads=threads, video_backend="pyav")
     else:
         dataset = LeRobotDataset.create(
             cfg.repo_id,
@@ -302,6 +303,7 @@ def collect(cfg: CollectConfig) -> LeRobotDataset:
             robot_type="panda",
             use_videos=cfg.use_videos,
             image_writer_threads=threads,
+            video_backend="pyav",
         )
     collection = collection_record(cfg, features)
     (root / COLLECTION_FILE).write_text(json.dumps(collection, indent=2))

@@ -33,7 +33,6 @@ from lerobot.datasets.utils import DATA_DIR, EPISODES_DIR
 from lerobot.utils.constants import HF_LEROBOT_HOME
 from lerobot.utils.io_utils import write_json
 from lerobot.utils.utils import init_logging
-from scipy.signal import lfilter
 from tqdm import tqdm
 
 from lerobot_diffuser.cli import exit_on_user_error
@@ -114,6 +113,8 @@ def discounted_return_to_go(rewards: np.ndarray, discount: float) -> np.ndarray:
     R_t = r_t + discount * R_{t+1} is a first-order IIR filter run backwards in time, so lfilter
     over the reversed rewards computes it exactly (no discount^-t blow-up on long episodes).
     """
+    from scipy.signal import lfilter  # 0.15 s to import; not needed to parse the command line
+
     rewards = np.asarray(rewards, dtype=np.float64)
     if discount == 1.0:
         return np.cumsum(rewards[::-1])[::-1]
