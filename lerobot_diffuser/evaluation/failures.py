@@ -66,7 +66,8 @@ def _tracking_error(rows: list[dict], plan_row: dict, until_step: int) -> tuple[
     worst, worst_step = 0.0, plan_row["step"]
     for row in rows:
         k = row["step"] - plan_row["step"]
-        if k < 0 or row["step"] > until_step or k >= len(planned):
+        # k = 0 is the observation the plan started from (perception's business, not tracking)
+        if k < 1 or row["step"] > until_step or k >= len(planned):
             continue
         position = np.asarray(row["state"][: planned.shape[1]], dtype=float)
         error = float(np.linalg.norm(position - planned[k]))
@@ -150,7 +151,8 @@ def label_episode(summary: dict, rows: list[dict], ctx: EpisodeContext) -> tuple
                     f"{drift:.3f} (tolerance {ctx.representation_tolerance})"
                 )
 
-    for row, following in zip(plans, plans[1:] + [None], strict=True):
+    for i, row in enumerate(plans):
+        following = plans[i + 1] if i + 1 < len(plans) else None
         # Only the part of a plan that ran before the next plan counts.
         until = following["step"] - 1 if following is not None else rows[-1]["step"]
         error, error_step = _tracking_error(rows, row, until)
