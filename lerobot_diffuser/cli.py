@@ -46,8 +46,6 @@ from draccus.parsers import decoding
 from draccus.utils import DecodingError, ParsingError, is_choice_type
 from draccus.wrappers import docstring
 
-logger = logging.getLogger(__name__)
-
 
 class UserInputError(Exception):
     """An input the user can fix (a flag, a path, a dataset); the message names it, what was expected

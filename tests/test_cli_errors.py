@@ -246,3 +246,4 @@ def test_collect_help_offers_only_robosuite(tmp_path):
     assert "--env.type {robosuite}" in text
     assert "--episodes int Episodes the dataset holds at the end" in text and "(default: 200)" in text
     assert "--env.task [str] The task: ObstacleReach or Lift. (default: ObstacleReach)" in text
+    assert "--env.type=robosuite, the default and only choice" in text

@@ -214,10 +214,7 @@ def _load_source(cfg: LabelReturnsConfig) -> LeRobotDataset:
             )
         check_dataset_files(cfg.root)
         return LeRobotDataset(cfg.repo_id, root=cfg.root, video_backend="pyav")
-    cached = HF_LEROBOT_HOME / cfg.repo_id
-    if (cached / "meta" / "info.json").is_file():
-        check_dataset_files(cached)
-    try:
+    try:  # from the cache or the Hub, which LeRobot completes file by file: not checked here
         return LeRobotDataset(cfg.repo_id, video_backend="pyav")
     except Exception as error:  # Hub / cache errors are long and vary; say what to do instead.
         raise ReturnLabellingError(
