@@ -39,8 +39,10 @@ def run(command: list[str], log: Path) -> None:
 SMALL_PLANNER = ["--policy.down_dims=[32,64]", "--policy.horizon=8", "--policy.n_action_steps=4",
                  "--policy.spatial_softmax_num_keypoints=16"]
 # LeRobot's Diffusion Policy at the planners' size and sampler (DDIM, 10 steps), so that the rows compare methods.
+# Its default ImageNet backbone weights cannot be downloaded offline: trained from scratch, as the planners.
 SMALL_DIFFUSION = [*SMALL_PLANNER, "--policy.drop_n_last_frames=3", "--policy.noise_scheduler_type=DDIM",
-                   "--policy.num_inference_steps=10", "--policy.diffusion_step_embed_dim=64"]
+                   "--policy.num_inference_steps=10", "--policy.diffusion_step_embed_dim=64",
+                   "--policy.pretrained_backbone_weights=null", "--policy.use_group_norm=true"]
 
 
 def main() -> None:
@@ -72,8 +74,10 @@ def main() -> None:
         train_dir = out / f"train_{policy_type}"
         extra = SMALL_DIFFUSION if policy_type == "diffusion" else [*SMALL_PLANNER, "--policy.num_candidates=4"]
         print(f"[3/4] lerobot-train --policy.type={policy_type} ({args.steps} steps)", flush=True)
-        run([str(BIN / "lerobot-train"), f"--policy.type={policy_type}", "--dataset.repo_id=local/obstacle_reach_rtg",
-             f"--dataset.root={labelled}", "--policy.push_to_hub=false", "--policy.device=cpu", *extra,
+        # The planners condition on the labelled returns; Diffusion Policy trains on the raw collection.
+        repo_id, root = ("local/obstacle_reach", raw) if policy_type == "diffusion" else ("local/obstacle_reach_rtg", labelled)
+        run([str(BIN / "lerobot-train"), f"--policy.type={policy_type}", f"--dataset.repo_id={repo_id}",
+             f"--dataset.root={root}", "--policy.push_to_hub=false", "--policy.device=cpu", *extra,
              f"--steps={args.steps}", "--batch_size=8", "--num_workers=0", f"--save_freq={args.steps}", "--log_freq=50",
              "--wandb.enable=false", f"--output_dir={train_dir}"], out / f"train_{policy_type}.log")
         checkpoints[policy_type] = train_dir / "checkpoints" / "last" / "pretrained_model"

@@ -147,12 +147,18 @@ def check_features(name: str, config, env_cfg) -> None:
     """Refuse a checkpoint whose inputs the env does not provide (missing camera, other state size)."""
     from lerobot.envs.utils import env_to_policy_features
 
+    from lerobot.configs import FeatureType
+    from lerobot.utils.constants import OBS_STATE
+
     env_features = env_to_policy_features(env_cfg)
     problems = []
     for key, feature in config.input_features.items():
-        if key not in env_features:
+        # LeRobot's policies read cameras, environment state and observation.state; another STATE-typed
+        # key (e.g. a returns-to-go label that a dataset carries) is not read, and lerobot-eval does not ask for it.
+        required = feature.type in (FeatureType.VISUAL, FeatureType.ENV) or key == OBS_STATE
+        if key not in env_features and required:
             problems.append(f"{key} {tuple(feature.shape)} is missing from the env")
-        elif tuple(env_features[key].shape) != tuple(feature.shape):
+        elif key in env_features and tuple(env_features[key].shape) != tuple(feature.shape):
             problems.append(f"{key} is {tuple(feature.shape)} in the checkpoint but {tuple(env_features[key].shape)} in the env")
     for key, feature in config.output_features.items():
         if key in env_features and tuple(env_features[key].shape) != tuple(feature.shape):
