@@ -31,7 +31,7 @@ TASK = ["--env.type=robosuite", "--env.task=ObstacleReach"]
 
 def run(command: list[str]) -> float:
     start = time.perf_counter()
-    result = subprocess.run(command, capture_output=True, text=True, env={**os.environ, "HF_HUB_OFFLINE": "1"})
+    result = subprocess.run(command, capture_output=True, text=True, env={"MUJOCO_GL": "egl", **os.environ, "HF_HUB_OFFLINE": "1"})
     if result.returncode != 0:
         raise SystemExit(f"{Path(command[0]).name} failed:\n{result.stderr[-3000:]}")
     return time.perf_counter() - start
@@ -51,7 +51,8 @@ def harness(checkpoint: Path, out: Path, episodes: int, length: int, rerun: bool
     trace = pd.read_parquet(out / "episodes.parquet")
     episodes_s = trace.groupby("seed")["episode_wall_s"].first().sum()
     start = time.perf_counter()
-    subprocess.run([str(BIN / "lerobot-diffuser-eval"), f"--replay={out}"], capture_output=True, check=True)
+    subprocess.run([str(BIN / "lerobot-diffuser-eval"), f"--replay={out}"], capture_output=True, check=True,
+                   env={"MUJOCO_GL": "egl", **os.environ})
     replay_s = time.perf_counter() - start
     # The report is written once at the end of a run; --replay costs the same plus its own start-up,
     # so count a replay minus a bare start-up (measured with --help) as the report's cost.
