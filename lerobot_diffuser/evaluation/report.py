@@ -258,8 +258,12 @@ def plot(out: Path, config: dict, metrics: dict, by_episode: dict) -> None:
         chosen += keys
     if not chosen:
         return
-    fig, axes = plt.subplots(1, len(chosen), figsize=(3.2 * len(chosen), 3.4), squeeze=False)
-    for ax, key in zip(axes[0], chosen, strict=True):
+    columns = min(4, len(chosen))
+    rows = -(-len(chosen) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.4 * rows), squeeze=False)
+    for ax in axes.flat[len(chosen):]:
+        ax.axis("off")
+    for ax, key in zip(axes.flat, chosen, strict=False):
         _draw_episode(ax, key, by_episode[key])
     fig.tight_layout()
     fig.savefig(out / "paths.png", dpi=100)
