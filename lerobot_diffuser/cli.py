@@ -36,6 +36,7 @@ import ast
 import dataclasses
 import functools
 import logging
+import os
 import sys
 import textwrap
 import typing
@@ -50,6 +51,11 @@ from draccus.wrappers import docstring
 class UserInputError(Exception):
     """An input the user can fix (a flag, a path, a dataset); the message names it, what was expected
     and what to do. Our commands print it as one `error:` line and exit with status 2."""
+
+
+class PolicyFeatureError(UserInputError, ValueError):
+    """A policy config that parsed but does not fit its dataset or env (raised while the policy is
+    built, inside LeRobot's commands, after parsing): reported as one line by `_excepthook`."""
 
 
 class ConfigValidationError(DecodingError):
@@ -252,11 +258,26 @@ _draccus_parse_known_args = argparsing.ArgumentParser.parse_known_args
 _draccus_class_source = docstring._get_class_source
 
 
+_previous_excepthook = sys.excepthook
+
+
+def _excepthook(exc_type, exc, tb) -> None:
+    """An uncaught `UserInputError` (e.g. `lerobot-train` building a planner whose features do not
+    fit the dataset) ends the process like a bad flag: one `error:` line, exit status 2. Anything
+    else keeps Python's traceback."""
+    if issubclass(exc_type, UserInputError):
+        sys.stdout.flush()
+        print(f"error: {exc}", file=sys.stderr, flush=True)
+        os._exit(2)  # an excepthook cannot choose the exit status otherwise
+    _previous_excepthook(exc_type, exc, tb)
+
+
 def install() -> None:
     """Idempotent; run on import of `lerobot_diffuser`."""
     if getattr(decoding, "_lerobot_diffuser_cli", False):
         return
     decoding._lerobot_diffuser_cli = True
+    sys.excepthook = _excepthook
     decoding.decode_dataclass = _decode_dataclass
     decoding.decode_choice_class = _decode_choice_class
     decoding.get_decoding_fn.cache_clear()  # it caches partials of the functions replaced above

@@ -1,9 +1,10 @@
 """What a user does: lerobot-train both planners on a LeRobotDataset, resume, and lerobot-eval on pusht."""
 
 import json
+import subprocess
 
 import pytest
-from cli_helpers import eval_args, run_cli, train_args
+from cli_helpers import BIN, eval_args, run_cli, train_args
 from safetensors.torch import load_file
 
 CASES = [
@@ -64,11 +65,14 @@ def test_decision_diffuser_on_unlabelled_dataset_names_the_key_and_the_command(t
 
     root = tmp_path / "unlabelled"
     collect_pusht(root, episodes=1, max_steps=10, with_images=False)
-    with pytest.raises(AssertionError) as error:
-        run_cli("lerobot-train", *train_args("decision_diffuser", root, tmp_path / "out", 2))
-    message = str(error.value)
-    assert "observation.return_to_go" in message
-    assert "lerobot-diffuser-label-returns" in message
+    result = subprocess.run([str(BIN / "lerobot-train"), *train_args("decision_diffuser", root, tmp_path / "out", 2)],
+                            capture_output=True, text=True, timeout=600)
+    # One line at the end, exit status 2, as for a bad flag: no traceback from inside LeRobot.
+    assert result.returncode == 2, result.stderr[-3000:]
+    last = result.stderr.strip().splitlines()[-1]
+    assert last.startswith("error: decision_diffuser conditions on returns-to-go")
+    assert "observation.return_to_go" in last and "lerobot-diffuser-label-returns" in last
+    assert "Traceback" not in result.stderr
 
 
 def test_push_to_hub_goes_through_lerobot(pusht_state_dataset, tmp_path):

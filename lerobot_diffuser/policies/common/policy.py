@@ -19,6 +19,7 @@ from lerobot.policies.utils import populate_queues
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_diffuser.cli import PolicyFeatureError
 from lerobot_diffuser.feasibility.collision import MujocoScene
 from lerobot_diffuser.feasibility.filters import CandidateBatch
 from lerobot_diffuser.feasibility.plan_record import PlanRecord
@@ -53,7 +54,10 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def __init__(self, config: PlannerConfig, dataset_stats: dict | None = None, **kwargs):
         super().__init__(config)
-        config.validate_features()
+        try:
+            config.validate_features()
+        except ValueError as error:  # the dataset or env does not fit: the user's to fix, in one line
+            raise PolicyFeatureError(str(error)) from error
         self.config = config
         self.model = self.make_model(config)
         self.ema = WeightAverage(self.model, config.ema_decay, config.ema_start_step) if config.ema_decay else None
