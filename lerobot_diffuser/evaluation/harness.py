@@ -276,17 +276,21 @@ class Harness:
                     continue
                 if not todo:
                     continue
+                reason = self._not_applicable(policy, perturbation)
+                if reason is not None:  # known before building anything
+                    config["not_applicable"][key] = reason
+                    self._write_config(out, config)
+                    progress.update(len(todo))
+                    continue
                 env = self.make_env(perturbation)
                 try:
-                    reason = self._not_applicable(policy, perturbation, env)
                     agent = None
-                    if reason is None:
-                        try:
-                            agent = self.make_agent(policy, perturbation, env.action_space.shape[0])
-                        except (ValueError, TypeError) as error:
-                            if isinstance(error, EvaluationError) or not perturbation.policy_overrides():
-                                raise
-                            reason = f"the policy's config rejects {perturbation.name}: {error}"
+                    try:
+                        agent = self.make_agent(policy, perturbation, env.action_space.shape[0])
+                    except (ValueError, TypeError) as error:
+                        if isinstance(error, EvaluationError) or not perturbation.policy_overrides():
+                            raise
+                        reason = f"the policy's config rejects {perturbation.name}: {error}"
                     if agent is not None:
                         reason = check_applicable(perturbation, agent.kind, self.env_task, agent.has_camera, agent.config_fields)
                     if reason is not None:
@@ -323,7 +327,7 @@ class Harness:
             logger.close()
         return finalize(out)
 
-    def _not_applicable(self, policy: str, perturbation: Perturbation, env) -> str | None:
+    def _not_applicable(self, policy: str, perturbation: Perturbation) -> str | None:
         source = self.checkpoints[policy]
         kind = source.get("builtin", "lerobot")
         if kind == "lerobot":
