@@ -381,6 +381,7 @@ def _plan_fields(record) -> dict:
     """The plan record's fields for the trace (empty on steps that did not plan)."""
     empty = {
         "n_candidates": 0, "chosen_index": -1, "scores": [], "status": "", "over_budget": False, "resamples": 0,
+        "warm_started": False,
         "filtered": False, "candidate_feasible": [], "candidate_reasons": [], "chosen_verdicts": "[]",
         "candidate_positions": "[]", "plan_positions": "[]", "plan_env_states": "[]", "timings_ms": "{}",
     }
@@ -405,6 +406,7 @@ def _plan_fields(record) -> dict:
         "status": record.status[0] if record.status else "no_filters",
         "over_budget": bool(record.over_budget),
         "resamples": int(record.resamples),
+        "warm_started": bool(record.warm_started),
         "filtered": bool(record.verdicts and any(record.verdicts[0])),
         "candidate_feasible": [ok for ok, _ in verdicts],
         "candidate_reasons": [reason for _, reason in verdicts],

@@ -34,6 +34,8 @@ class PlanRecord:
     status: per batch element, "no_filters", "feasible", "fallback:least_violating" or "fallback:hold".
     over_budget: the latency budget ran out during this step.
     resamples: how many fresh draws the "resample" fallback made (the record holds the last draw).
+    warm_started: the sampler started from the previous plan, re-noised (`--policy.warm_start`),
+        not from pure noise.
     chosen_index: (B,) the candidate that runs.
     executed_actions: (B, n_action_steps, action_dim) what is sent to the robot.
     timings_ms: {"encode": ..., "denoise": ..., "filter": ..., "total": ...}.
@@ -58,6 +60,7 @@ class PlanRecord:
     status: list[str] = field(default_factory=list)
     over_budget: bool = False
     resamples: int = 0
+    warm_started: bool = False
     timings_ms: dict[str, float] = field(default_factory=dict)
     executed_steps: int = 0
     action_source: str = "plan"

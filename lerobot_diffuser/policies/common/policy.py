@@ -2,7 +2,8 @@
 
 A planning model (`DiffuserModel`, `DecisionDiffuserModel`) is an nn.Module with
   - `encode(batch) -> global_cond`: the observation embedding, computed once per plan;
-  - `plan(batch, global_cond, goal, num_candidates, generator, noise) -> PlannedCandidates` (normalised);
+  - `plan(batch, global_cond, goal, num_candidates, generator, noise, init_trajectory) -> PlannedCandidates`
+    (normalised; `init_trajectory`, shaped as one candidate's `trajectories`, warm-starts the sampler);
   - `compute_loss(batch) -> (loss, {name: float})`.
 `PlannerPolicy` adds the observation / action queues (as Diffusion Policy), candidate selection,
 the conversion of every candidate to physical units, the plan record, and the exponential moving
@@ -37,6 +38,7 @@ class PlannedCandidates:
     states: Tensor  # (B, N, H, state_dim)
     scores: Tensor | None  # (B, N), higher is better
     conditioning: dict
+    trajectories: Tensor  # (B, N, H, D) what the model denoised, in the layout a warm start takes back
 
 
 def split_state_blocks(config: PlannerConfig) -> list[tuple[str, int]]:
@@ -99,6 +101,20 @@ class PlannerPolicy(PreTrainedPolicy):
         self._queues[ACTION] = deque(maxlen=self.config.n_action_steps)
         self.last_plan = None
 
+    def _warm_start_init(self, batch_size: int) -> Tensor | None:
+        """The previous chosen plan advanced by the steps executed since, its last step held to fill
+        the horizon; None for a cold start (warm_start off, or the first plan since reset())."""
+        if not self.config.warm_start or self.last_plan is None:
+            return None
+        previous = self._chosen_trajectory
+        if previous.shape[0] != batch_size:
+            raise ValueError(
+                f"--policy.warm_start=true continues the previous plan of each of its {previous.shape[0]} "
+                f"environments, but this batch has {batch_size}; call policy.reset() when an episode starts."
+            )
+        shift = self.last_plan.executed_steps
+        return torch.cat([previous[:, shift:], previous[:, -1:].expand(-1, shift, -1)], dim=1)
+
     def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
         return self.model.compute_loss(batch)
 
@@ -157,12 +173,19 @@ class PlannerPolicy(PreTrainedPolicy):
         global_cond = model.encode(history)
         goal = self._goal_in_trajectory_units(history)
         t_encoded = time.perf_counter()
+        init_trajectory = self._warm_start_init(global_cond.shape[0])
         filters = self._filters()
         resamples, denoise_s, filter_s = 0, 0.0, 0.0
         while True:
             t0 = time.perf_counter()
             candidates = model.plan(
-                history, global_cond, goal=goal, num_candidates=self.config.num_candidates, generator=generator, noise=noise
+                history,
+                global_cond,
+                goal=goal,
+                num_candidates=self.config.num_candidates,
+                generator=generator,
+                noise=noise,
+                init_trajectory=init_trajectory,
             )
             t1 = time.perf_counter()
             physical = self._physical(candidates)
@@ -184,6 +207,7 @@ class PlannerPolicy(PreTrainedPolicy):
         t_end = time.perf_counter()
         self.last_plan = self._record(history, candidates, physical, selection, executed)
         self.last_plan.resamples = resamples
+        self.last_plan.warm_started = init_trajectory is not None
         self.last_plan.timings_ms = {
             "encode": 1e3 * (t_encoded - t_start),
             "denoise": 1e3 * denoise_s,
@@ -192,6 +216,7 @@ class PlannerPolicy(PreTrainedPolicy):
         }
         self._executed_normalised = executed
         self._chosen_states_normalised = candidates.states[rows, chosen]  # (B, H, S)
+        self._chosen_trajectory = candidates.trajectories[rows, chosen]  # (B, H, D)
         self._hold = torch.as_tensor(selection.hold, device=device)
         return self.last_plan
 

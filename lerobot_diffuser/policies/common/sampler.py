@@ -15,7 +15,10 @@ is an argument and not a code path (see STYLE.md, CleanDiffuser). It supports:
   last `t_stopgrad` sampling steps;
 - a sampling temperature that scales the initial noise and the noise injected by stochastic steps
   (Decision Diffuser samples with 0.5);
-- N candidates per batch element drawn in one batch: the conditioning is expanded once, not once per step.
+- N candidates per batch element drawn in one batch: the conditioning is expanded once, not once per step;
+- a warm start from a previous plan (Ajay et al. 2022 report 20 warm-started steps against 100):
+  the plan is re-noised to an intermediate time of the solver's own schedule and only the remaining
+  reverse steps run, so DDIM's fixed stride and DDPM's posterior stay those of the cold schedule.
 
 The denoiser is a callable `denoise_fn(x_t, t, condition, drop_condition) -> model_output` where
 `condition` is a dict of tensors with a leading batch dimension (already expanded to B * N) that the
@@ -147,6 +150,8 @@ def sample(
     eta: float = 0.0,
     generator: torch.Generator | None = None,
     noise: Tensor | None = None,
+    init_trajectory: Tensor | None = None,
+    warm_start_timestep: int | None = None,
 ) -> Tensor:
     """Draw `num_candidates` trajectories per batch element; returns (batch_size, num_candidates, *trajectory_shape).
 
@@ -162,6 +167,12 @@ def sample(
         temperature: scales the initial noise and any injected noise (DDPM, or DDIM with eta > 0).
         eta: DDIM's stochasticity (0 = deterministic DDIM); ignored by DDPM.
         noise: optional initial noise (batch_size * num_candidates, *trajectory_shape), before temperature.
+        init_trajectory: a plan to warm-start from, (batch_size, *trajectory_shape), shared by the
+            candidates (each gets its own noise). The reverse steps are the schedule's steps at or
+            below `warm_start_timestep`; x starts as the plan noised to the first of them. When that
+            is the schedule's first step (e.g. 99 of 100 with trailing spacing) x is the noise itself,
+            as a cold start: the model treats that step as pure noise, and add_noise would keep
+            sqrt(abar) of the plan there.
     """
     rows = batch_size * num_candidates
     device = next(iter(condition.values())).device if condition else torch.device("cpu")
@@ -172,7 +183,22 @@ def sample(
 
     if noise is None:
         noise = torch.randn((rows, *trajectory_shape), generator=generator, device=device)
-    x = apply_inpainting(noise * temperature, inpaint_mask, inpaint_values)
+    x = noise * temperature
+    scheduler.set_timesteps(num_inference_steps)
+    timesteps = scheduler.timesteps
+    if init_trajectory is not None:
+        if warm_start_timestep is None:
+            raise ValueError("`init_trajectory` needs the `warm_start_timestep` to re-noise it to.")
+        timesteps = timesteps[timesteps <= warm_start_timestep]
+        if len(timesteps) == 0:
+            raise ValueError(
+                f"warm_start_timestep={warm_start_timestep} is below every reverse step of the schedule "
+                f"{scheduler.timesteps.tolist()}; pass at least {int(scheduler.timesteps[-1])}."
+            )
+        if len(timesteps) < len(scheduler.timesteps):
+            start = torch.full((rows,), int(timesteps[0]), dtype=torch.long, device=device)
+            x = scheduler.add_noise(init_trajectory.repeat_interleave(num_candidates, dim=0), x, start)
+    x = apply_inpainting(x, inpaint_mask, inpaint_values)
 
     use_cfg = guidance_weight is not None and guidance_weight != 1.0
     if use_cfg:
@@ -181,11 +207,10 @@ def sample(
         drop = torch.cat([torch.zeros(rows, dtype=torch.bool), torch.ones(rows, dtype=torch.bool)]).to(device)
     keep = torch.zeros(rows, dtype=torch.bool, device=device)
 
-    scheduler.set_timesteps(num_inference_steps)
-    for step_index, t in enumerate(scheduler.timesteps):
+    for step_index, t in enumerate(timesteps):
         timestep = int(t)
         t_batch = torch.full((rows,), timestep, dtype=torch.long, device=device)
-        steps_left = len(scheduler.timesteps) - 1 - step_index  # 0 on the last reverse step
+        steps_left = len(timesteps) - 1 - step_index  # 0 on the last reverse step
 
         if value_fn is not None and guide_scale > 0 and n_guide_steps > 0 and steps_left >= t_stopgrad:
             grad_scale = guide_scale * (step_variance(scheduler, timestep) if scale_grad_by_std else 1.0)

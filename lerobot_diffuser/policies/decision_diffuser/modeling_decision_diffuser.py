@@ -82,7 +82,9 @@ class DecisionDiffuserModel(nn.Module):
         loss = diffusion_loss + config.inverse_dynamics_weight * inverse_dynamics_loss
         return loss, {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}
 
-    def plan(self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None) -> PlannedCandidates:
+    def plan(
+        self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None, init_trajectory=None
+    ) -> PlannedCandidates:
         config = self.config
         batch_size = global_cond.shape[0]
         mask, values = self._inpainting(planned_states(batch, config)[:, -1])
@@ -106,6 +108,8 @@ class DecisionDiffuserModel(nn.Module):
             eta=config.ddim_eta,
             generator=generator,
             noise=noise,
+            init_trajectory=init_trajectory,
+            warm_start_timestep=config.warm_start_timestep,
         )
         actions = self.inverse_dynamics(states.flatten(0, 1), global_cond.repeat_interleave(num_candidates, dim=0))
         conditioning = {"target_return": config.target_return, "guidance_weight": config.guidance_weight}
@@ -114,6 +118,7 @@ class DecisionDiffuserModel(nn.Module):
             states=states,
             scores=None,
             conditioning=conditioning,
+            trajectories=states,
         )
 
 

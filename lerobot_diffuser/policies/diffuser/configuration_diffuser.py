@@ -47,6 +47,14 @@ class DiffuserConfig(PlannerConfig):
             "trailing" (default) = 99, 89, ..., 9 for 10 of 100, so the first step starts from pure
             noise as the paper's DDPM does; "leading" = 90, 80, ..., 0 (diffusers' default).
         sampling_temperature: scales the initial and injected noise (default 1.0).
+        warm_start: at a replan, start from the previous chosen plan moved on by the executed steps
+            (its last step repeated to fill the horizon), re-noised to warm_start_timestep, and run
+            only the schedule's reverse steps from there; each candidate gets its own noise, the
+            inpainting and guidance still apply, and the plan record's `warm_started` marks these
+            plans. The first plan after reset() is cold (default False).
+        warm_start_timestep: the training timestep a warm start re-noises to; the reverse steps are
+            the schedule's at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10
+            steps over 100; Ajay et al. warm-start with 20 of 100).
         action_weight: loss weight of the first planned action (paper: 10).
         do_mask_loss_for_padding: zero loss on actions padded past the episode end (default True).
 

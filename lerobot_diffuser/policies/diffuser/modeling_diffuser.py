@@ -90,7 +90,9 @@ class DiffuserModel(nn.Module):
             loss = loss + value_loss
         return loss, info
 
-    def plan(self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None) -> PlannedCandidates:
+    def plan(
+        self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None, init_trajectory=None
+    ) -> PlannedCandidates:
         config = self.config
         current_state = planned_states(batch, config)[:, -1]
         mask, values = self._inpainting(current_state, goal)
@@ -121,6 +123,8 @@ class DiffuserModel(nn.Module):
             eta=config.ddim_eta,
             generator=generator,
             noise=noise,
+            init_trajectory=init_trajectory,
+            warm_start_timestep=config.warm_start_timestep,
         )
         scores = None
         if self.value_head is not None:
@@ -134,6 +138,7 @@ class DiffuserModel(nn.Module):
             states=trajectories[..., self.action_dim :],
             scores=scores,
             conditioning=conditioning,
+            trajectories=trajectories,
         )
 
 
