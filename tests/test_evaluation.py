@@ -159,3 +159,18 @@ def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):
     assert row["n_episodes"] == 1 and row["success_rate"]["value"] is not None
     assert row["collision_rate"]["value"] is None
     assert "pusht" in (out / "report.md").read_text()
+
+
+def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint, tmp_path):
+    out = tmp_path / "rows"
+    run_cli("lerobot-diffuser-eval", *ENV, f"--policies={{one: {reach_checkpoint}, five: '{reach_checkpoint} --num_candidates=5'}}",
+            "--seeds=[5]", "--max_steps=8", f"--output_dir={out}")
+    steps = pd.read_parquet(out / "episodes.parquet")
+    planned = steps[steps["n_candidates"] > 0]
+    assert set(planned[planned["policy"] == "one"]["n_candidates"]) == {3}  # the checkpoint's own setting
+    assert set(planned[planned["policy"] == "five"]["n_candidates"]) == {5}
+    assert json.loads((out / "config.json").read_text())["checkpoints"]["five"]["overrides"] == ["--num_candidates=5"]
+
+    bad = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",
+                          "--seeds=[5]", f"--output_dir={tmp_path / 'bad'}"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "x: the flags ['--warp_drive=1'] do not fit" in bad.stderr.strip().splitlines()[-1]

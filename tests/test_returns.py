@@ -12,6 +12,7 @@ from lerobot.datasets import LeRobotDataset
 from lerobot.utils.constants import ACTION, OBS_STATE, REWARD, SUCCESS
 
 from lerobot_diffuser.returns import (
+    EPISODE_RETURN_FEATURE,
     EPISODE_RETURN_KEY,
     LABELLED_REWARD_KEY,
     RETURN_TO_GO_KEY,
@@ -138,6 +139,12 @@ def test_labelled_dataset_loads_with_columns_stats_and_metadata(source, tmp_path
     assert metadata["return_key"] == RETURN_TO_GO_KEY and metadata["reward_key"] == LABELLED_REWARD_KEY
     assert metadata["reward_spec"] == {"type": "dataset", "reward_key": REWARD}
     assert metadata["discount"] == discount
+    # the episode-level condition: the same at every frame of an episode, 1.0 for the best episode (return 2.0)
+    np.testing.assert_allclose(column(labelled, EPISODE_RETURN_FEATURE), [1.0] * 4 + [0.0] * 3)
+    assert metadata["episode_return_feature"] == EPISODE_RETURN_FEATURE
+    assert metadata["episode_return_normalisation"] | {"formula": None} == {
+        "method": "min_max", "range": [0.0, 1.0], "raw_min": 1.5, "raw_max": 2.0, "formula": None}
+    assert labelled.meta.stats[EPISODE_RETURN_FEATURE]["max"][0] == pytest.approx(1.0)
     assert metadata["normalisation"]["range"] == [0.0, 1.0]
     assert metadata["normalisation"]["raw_min"] == pytest.approx(raw.min())
     assert metadata["normalisation"]["raw_max"] == pytest.approx(raw.max())

@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import shlex
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +33,41 @@ def resolve_checkpoint(name: str, source: str) -> Path:
         f"--policies: {name}: {source} is not a LeRobot checkpoint (no config.json and model.safetensors there or in "
         "checkpoints/last/pretrained_model); pass a lerobot-train output_dir or its pretrained_model folder."
     )
+
+
+def split_row_source(name: str, source: str) -> tuple[str, list[str]]:
+    """`PATH [--field=value ...]`: a checkpoint and the config flags this row runs it with.
+
+    The flags are lerobot-train's `--policy.*` flags without the `policy.` prefix (e.g.
+    `--num_candidates=16 --feasibility.collision=true`), applied by LeRobot's own
+    `PreTrainedConfig.from_pretrained(..., cli_overrides=...)`, so one checkpoint can be several rows.
+    """
+    parts = shlex.split(source)
+    if not parts:
+        raise EvaluationError(f"--policies: {name} has no checkpoint; expected PATH [--field=value ...] or builtin.")
+    flags = [part.replace("--policy.", "--", 1) for part in parts[1:]]
+    bad = [flag for flag in flags if not (flag.startswith("--") and "=" in flag)]
+    if bad:
+        raise EvaluationError(
+            f"--policies: {name}: {bad[0]!r} is not a config flag; expected PATH followed by --field=value flags "
+            "(e.g. 'outputs/train/dd --num_candidates=16')."
+        )
+    return parts[0], flags
+
+
+def load_row_config(name: str, path: Path, overrides: list[str]):
+    """The checkpoint's config with the row's flags applied (one error line for a bad flag)."""
+    from lerobot.configs.policies import PreTrainedConfig
+
+    if not overrides:
+        return PreTrainedConfig.from_pretrained(path)
+    try:
+        return PreTrainedConfig.from_pretrained(path, cli_overrides=overrides)
+    except (Exception, SystemExit) as error:  # draccus reports a bad flag as SystemExit or a parsing error
+        raise EvaluationError(
+            f"--policies: {name}: the flags {overrides} do not fit the checkpoint's config ({error}); use the "
+            "checkpoint's own policy fields, e.g. --num_candidates=16."
+        ) from None
 
 
 def checkpoint_hash(path: Path) -> str:
@@ -58,14 +94,13 @@ class LeRobotAgent:
 
     kind = "lerobot"
 
-    def __init__(self, name: str, path: Path, env_cfg, device: str, overrides: dict[str, int]):
+    def __init__(self, name: str, path: Path, env_cfg, device: str, overrides: dict[str, int], row_flags: list[str] = ()):
         import torch
-        from lerobot.configs.policies import PreTrainedConfig
         from lerobot.envs.factory import make_env_pre_post_processors
         from lerobot.policies.factory import make_policy, make_pre_post_processors
 
         self.name, self.path = name, path
-        config = PreTrainedConfig.from_pretrained(path)
+        config = load_row_config(name, path, list(row_flags))
         config.pretrained_path = path
         config.device = device
         if overrides:

@@ -104,14 +104,22 @@ class Harness:
             if source == BUILTIN:
                 self.checkpoints[name] = {"builtin": name}
                 continue
-            from lerobot_diffuser.evaluation.agents import checkpoint_hash, resolve_checkpoint, training_dataset_root
+            from lerobot_diffuser.evaluation.agents import (
+                checkpoint_hash,
+                resolve_checkpoint,
+                split_row_source,
+                training_dataset_root,
+            )
 
-            path = resolve_checkpoint(name, source)
+            location, overrides = split_row_source(name, source)
+            path = resolve_checkpoint(name, location)
             root = training_dataset_root(path)
             note = check_disjoint(self.panel, name, root)
             if note:
                 self.notes.append(note)
             self.checkpoints[name] = {"path": str(path), "sha256": checkpoint_hash(path), "dataset_root": str(root) if root else None}
+            if overrides:
+                self.checkpoints[name]["overrides"] = overrides
         self.max_steps = cfg.max_steps
         self._preflight()
 
@@ -126,9 +134,9 @@ class Harness:
             elif source.get("builtin") == "expert":
                 ExpertAgent(self.cfg.expert, self.env_task, self.cfg.env.features["action"].shape[0])
             else:
-                from lerobot.configs.policies import PreTrainedConfig
+                from lerobot_diffuser.evaluation.agents import load_row_config
 
-                check_features(name, PreTrainedConfig.from_pretrained(source["path"]), self.cfg.env)
+                check_features(name, load_row_config(name, Path(source["path"]), source.get("overrides", [])), self.cfg.env)
 
     # ---- agents and envs ---------------------------------------------------------------------
 
@@ -144,7 +152,9 @@ class Harness:
             return MPCAgent(mpc, self.env_task)
         if source.get("builtin") == "expert":
             return ExpertAgent(self.cfg.expert, self.env_task, action_dim)
-        return LeRobotAgent(name, Path(source["path"]), self.cfg.env, self.cfg.device, perturbation.policy_overrides())
+        return LeRobotAgent(
+            name, Path(source["path"]), self.cfg.env, self.cfg.device, perturbation.policy_overrides(), source.get("overrides", [])
+        )
 
     def make_env(self, perturbation: Perturbation):
         import gymnasium as gym

@@ -9,6 +9,12 @@ frames carry, under a reward specification (`lerobot_diffuser.returns.specs`):
   Diffuser), min-max normalised over all frames of the dataset to [0, 1]: 1.0 is the best
   return-to-go in the data, 0.0 the worst (float32, shape (1,)). It lives under `observation.*`
   because LeRobot's processor pipeline drops other keys;
+- `observation.episode_return`: the undiscounted return of the frame's whole episode, the same at
+  every frame of it, min-max normalised over the dataset's episodes to [0, 1] (1.0 = the best
+  episode). Unlike the return-to-go, which under a time penalty reaches its maximum only just
+  before success, a good episode carries a high value at every step, so a target of 1.0 is a
+  condition seen in training from any state of such an episode: Decision Diffuser's default
+  condition (float32, shape (1,));
 
 and `meta/returns.json`, read by `load_return_metadata`, which records the spec, the discount and
 the raw scale, so that a `target_return` means the same at inference as in training.
@@ -28,6 +34,9 @@ from lerobot_diffuser.returns.specs import (  # noqa: F401
 )
 
 RETURN_TO_GO_KEY = "observation.return_to_go"
+EPISODE_RETURN_FEATURE = "observation.episode_return"
+# Every frame label the labeller writes under observation.*: conditions, never observations.
+RETURN_CONDITION_KEYS = (RETURN_TO_GO_KEY, EPISODE_RETURN_FEATURE)
 LABELLED_REWARD_KEY = "next.labelled_reward"
 # Column added to meta/episodes: the undiscounted return of the episode, in reward units.
 EPISODE_RETURN_KEY = "returns/episode_return"
@@ -39,7 +48,9 @@ def load_return_metadata(root: str | Path) -> dict | None:
 
     Keys: return_key, reward_key, episode_return_key, reward_spec (dict with "type"),
     success_source, discount, normalisation {method, range, raw_min, raw_max}, episode_returns
-    {episode_index (int): undiscounted return}, source {repo_id, total_episodes, total_frames}.
+    {episode_index (int): undiscounted return}, source {repo_id, total_episodes, total_frames},
+    and (datasets labelled since the episode-return condition) episode_return_feature and
+    episode_return_normalisation, the same record for that feature.
     A raw return-to-go maps to the stored value as (raw - raw_min) / (raw_max - raw_min).
     """
     path = Path(root) / RETURNS_METADATA_PATH
@@ -49,6 +60,15 @@ def load_return_metadata(root: str | Path) -> dict | None:
     # JSON object keys are strings; episode indices are ints everywhere else in LeRobot.
     metadata["episode_returns"] = {int(k): v for k, v in metadata.get("episode_returns", {}).items()}
     return metadata
+
+
+def condition_normalisation(metadata: dict, key: str) -> dict | None:
+    """The normalisation record of the return feature `key` (return-to-go or episode return)."""
+    if key == metadata.get("return_key"):
+        return metadata["normalisation"]
+    if key == metadata.get("episode_return_feature"):
+        return metadata.get("episode_return_normalisation")
+    return None
 
 
 def normalise_return(raw_return_to_go: float, metadata: dict) -> float:

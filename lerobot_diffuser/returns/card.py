@@ -39,13 +39,24 @@ def describe_returns(metadata: dict, command: str) -> str:
     lines = [
         f"Return-labelled copy of `{source['repo_id']}` ({source['total_episodes']} episodes, "
         f"{source['total_frames']} frames), written by `lerobot-diffuser-label-returns`. "
-        "All source columns are unchanged; two columns are added:",
+        "All source columns are unchanged; three columns are added:",
         "",
         f"- `{metadata['reward_key']}`: the per-frame reward under the reward specification below.",
         f"- `{metadata['return_key']}`: the discounted return-to-go to the end of the episode, "
         "R_t = sum_{k>=t} discount^(k-t) r_k, min-max normalised over all frames to "
-        f"[{scale['range'][0]:g}, {scale['range'][1]:g}]: 1.0 is the best return-to-go in the data "
-        "(what Decision Diffuser's default `target_return` of 1.0 asks for), 0.0 the worst.",
+        f"[{scale['range'][0]:g}, {scale['range'][1]:g}]: 1.0 is the best return-to-go in the data, "
+        "0.0 the worst.",
+        *(
+            [
+                f"- `{metadata['episode_return_feature']}`: the undiscounted return of the frame's whole "
+                "episode (the same at every frame of it), min-max normalised over episodes to [0, 1]: "
+                "1.0 is the best episode (what Decision Diffuser's default `target_return` of 1.0 asks "
+                f"for), with raw_min = {metadata['episode_return_normalisation']['raw_min']:.6g}, "
+                f"raw_max = {metadata['episode_return_normalisation']['raw_max']:.6g} (reward units).",
+            ]
+            if metadata.get("episode_return_feature")
+            else []
+        ),
         "",
         f"The undiscounted episode return is the episode column `{metadata['episode_return_key']}`; "
         "everything below is also in [meta/returns.json](meta/returns.json).",

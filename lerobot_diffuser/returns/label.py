@@ -38,6 +38,7 @@ from tqdm import tqdm
 from lerobot_diffuser.cli import exit_on_user_error
 from lerobot_diffuser.data.check import check_dataset_files
 from lerobot_diffuser.returns import (
+    EPISODE_RETURN_FEATURE,
     EPISODE_RETURN_KEY,
     LABELLED_REWARD_KEY,
     RETURN_TO_GO_KEY,
@@ -54,7 +55,11 @@ from lerobot_diffuser.returns.specs import (
 )
 
 SCALAR_FEATURE = {"dtype": "float32", "shape": (1,), "names": None}
-NEW_FEATURES = {LABELLED_REWARD_KEY: SCALAR_FEATURE, RETURN_TO_GO_KEY: SCALAR_FEATURE}
+NEW_FEATURES = {
+    LABELLED_REWARD_KEY: SCALAR_FEATURE,
+    RETURN_TO_GO_KEY: SCALAR_FEATURE,
+    EPISODE_RETURN_FEATURE: SCALAR_FEATURE,
+}
 _MAX_LISTED = 20
 
 
@@ -135,6 +140,11 @@ def label_returns(cfg: LabelReturnsConfig, progress: bool = True) -> LabelResult
         cfg.reward, cfg.discount, table, success_source, successful, progress
     )
     return_to_go, raw_min, raw_max = _normalise(raw_rtg)
+    episode_returns = {ep: float(rewards[rows].sum()) for ep, rows in episodes}
+    raw_episode_return = np.empty(len(rewards), dtype=np.float64)
+    for ep, rows in episodes:
+        raw_episode_return[rows] = episode_returns[ep]
+    episode_return, episode_min, episode_max = _normalise(raw_episode_return, EPISODE_RETURN_FEATURE)
     metadata = {
         "return_key": RETURN_TO_GO_KEY,
         "reward_key": LABELLED_REWARD_KEY,
@@ -150,10 +160,23 @@ def label_returns(cfg: LabelReturnsConfig, progress: bool = True) -> LabelResult
             "formula": "return_to_go = (raw_return_to_go - raw_min) / (raw_max - raw_min), or 1.0 where "
             "raw_max == raw_min; 1.0 is the best return-to-go in the data",
         },
-        "episode_returns": {ep: float(rewards[rows].sum()) for ep, rows in episodes},
+        "episode_returns": episode_returns,
+        "episode_return_feature": EPISODE_RETURN_FEATURE,
+        "episode_return_normalisation": {
+            "method": "min_max",
+            "range": [0.0, 1.0],
+            "raw_min": episode_min,
+            "raw_max": episode_max,
+            "formula": "episode_return = (undiscounted episode return - raw_min) / (raw_max - raw_min), or 1.0 "
+            "where raw_max == raw_min; the same at every frame of an episode; 1.0 is the best episode in the data",
+        },
         "source": {"repo_id": cfg.repo_id, "total_episodes": len(episodes), "total_frames": len(rewards)},
     }
-    new_columns = {LABELLED_REWARD_KEY: rewards.astype(np.float32), RETURN_TO_GO_KEY: return_to_go}
+    new_columns = {
+        LABELLED_REWARD_KEY: rewards.astype(np.float32),
+        RETURN_TO_GO_KEY: return_to_go,
+        EPISODE_RETURN_FEATURE: episode_return,
+    }
 
     _write_output(source, output_root, output_repo_id, new_columns, episodes, metadata, cfg, progress)
     if cfg.push_to_hub:
@@ -326,11 +349,11 @@ def _compute_labels(spec, discount, table, success_source, successful, progress)
     return rewards, raw_rtg, episodes
 
 
-def _normalise(raw_rtg: np.ndarray) -> tuple[np.ndarray, float, float]:
+def _normalise(raw_rtg: np.ndarray, key: str = RETURN_TO_GO_KEY) -> tuple[np.ndarray, float, float]:
     raw_min, raw_max = float(raw_rtg.min()), float(raw_rtg.max())
     if raw_max == raw_min:
         logging.warning(
-            f"every frame has the same return-to-go ({raw_min}); observation.return_to_go is 1.0 everywhere "
+            f"every frame has the same raw value ({raw_min}) for {key}; it is 1.0 everywhere "
             f"and carries no information. Check the reward spec."
         )
         return np.ones_like(raw_rtg, dtype=np.float32), raw_min, raw_max

@@ -11,6 +11,7 @@ from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 from lerobot.utils.constants import OBS_STATE
 
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
+from lerobot_diffuser.returns import RETURN_CONDITION_KEYS
 
 RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
 
@@ -140,6 +141,10 @@ class PlannerConfig(DiffusionConfig):
             )
 
     def validate_features(self) -> None:
+        # Return labels (returns-to-go, episode return) are conditions wherever a dataset has them,
+        # used or not: an unused one left in input_features would be asked of the environment.
+        for key in RETURN_CONDITION_KEYS:
+            self.take_condition_feature(key)
         # Diffusion Policy requires a camera or an environment state; planners also run state-only
         # (the papers' own setting), so only `observation.state` and `action` are required here.
         if self.robot_state_feature is None:

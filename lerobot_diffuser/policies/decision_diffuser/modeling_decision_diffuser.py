@@ -26,7 +26,7 @@ from lerobot_diffuser.policies.common.sampler import (
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
     DecisionDiffuserConfig,
 )
-from lerobot_diffuser.returns import load_return_metadata
+from lerobot_diffuser.returns import condition_normalisation, load_return_metadata
 
 
 class DecisionDiffuserModel(nn.Module):
@@ -136,10 +136,11 @@ class DecisionDiffuserPolicy(PlannerPolicy):
     def _record_return_labelling(self, dataset_meta) -> None:
         """Copy the labelled dataset's reward spec, discount and scale into the config (saved with the checkpoint)."""
         metadata = load_return_metadata(dataset_meta.root)
-        if metadata and metadata.get("return_key") == self.config.return_key:
+        normalisation = condition_normalisation(metadata, self.config.return_key) if metadata else None
+        if normalisation is not None:
             self.config.return_spec = metadata.get("reward_spec")
             self.config.return_discount = metadata.get("discount")
-            self.config.return_normalisation = metadata.get("normalisation")
+            self.config.return_normalisation = normalisation
 
     def make_model(self, config: DecisionDiffuserConfig) -> DecisionDiffuserModel:
         return DecisionDiffuserModel(config)

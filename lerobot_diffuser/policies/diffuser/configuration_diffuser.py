@@ -73,6 +73,14 @@ class DiffuserConfig(PlannerConfig):
             `goal_state_dims` are inpainted with it (in training: with the window's own last state).
         goal_state_dims: indices into the planned state [observation.state, environment_state]
             that the goal fixes; None = the first len(goal) dims.
+        Reach: training inpaints each window's own last state, so the model only ever saw goals
+            that the data reaches in `horizon` steps. A goal farther than that (e.g. a target 60
+            steps away with horizon 16) asks for an out-of-distribution plan. To plan toward it,
+            either train with a horizon that covers the distance (a longer `horizon`, or a dataset
+            recorded at a lower fps so that each step covers more), or give the policy a waypoint
+            as its goal feature: the point on the way to the final goal that the data covers in
+            about `horizon` steps, recomputed at each replan (receding horizon). On ObstacleReach the
+            default runs without a goal: the target is part of the environment state.
 
     Value guidance and ranking (Janner et al. sec. 3.2):
         value_key: returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the
