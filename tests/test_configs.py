@@ -28,11 +28,28 @@ def test_baselines_eval_config_parses():
     assert set(cfg.policies.values()) == {"builtin"} and cfg.seeds == "test"
 
 
-def test_eval_config_parses_and_names_every_trained_row():
+@pytest.mark.parametrize("path", sorted((CONFIGS / "eval").glob("*.yaml")), ids=lambda p: p.stem)
+def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
+    from lerobot_diffuser.evaluation.agents import split_row_source
     from lerobot_diffuser.evaluation.config import EvalConfig
     from lerobot_diffuser.evaluation.panel import parse_seed_panel
 
-    cfg = draccus.parse(EvalConfig, str(CONFIGS / "eval" / "obstacle_reach.yaml"), args=[])
+    cfg = draccus.parse(EvalConfig, str(path), args=[])
     trained = {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")}
-    assert {v for v in cfg.policies.values() if v != "builtin"} == trained
-    assert len(parse_seed_panel(cfg.seeds)) == 50 and min(parse_seed_panel(cfg.seeds)) >= 1_000_000
+    rows = {name: split_row_source(name, source) for name, source in cfg.policies.items() if source != "builtin"}
+    assert {location for location, _ in rows.values()} <= trained
+    panel = parse_seed_panel(cfg.seeds)
+    # results on the held-out test panel; tuning on the validation panel, never the other way round
+    assert len(panel) == 50 and min(panel) >= (2_000_000 if "validation" in path.stem else 1_000_000)
+    assert ("validation" in path.stem) == (cfg.seeds == "validation")
+
+
+def test_every_trained_config_is_evaluated_somewhere():
+    from lerobot_diffuser.evaluation.agents import split_row_source
+    from lerobot_diffuser.evaluation.config import EvalConfig
+
+    used = set()
+    for path in (CONFIGS / "eval").glob("*.yaml"):
+        cfg = draccus.parse(EvalConfig, str(path), args=[])
+        used |= {split_row_source(n, s)[0] for n, s in cfg.policies.items() if s != "builtin"}
+    assert {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")} <= used
