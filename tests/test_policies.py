@@ -108,6 +108,18 @@ def test_plan_record_holds_all_candidates_in_physical_units(policy_type, pusht_s
         assert record.conditioning["target_return"] == 1.0
 
 
+def test_diffuser_draws_and_ranks_16_candidates_by_default_when_its_value_head_is_trained(pusht_state_dataset):
+    ranked, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset)
+    assert ranked.config.train_value and ranked.config.num_candidates == 16
+    record = ranked.eval().plan(_observation(batch))
+    assert record.scores.shape == (8, 16)
+    np.testing.assert_array_equal(record.chosen_index, record.scores.argmax(axis=1))
+    unranked, *_ = policy_and_batch("diffuser", pusht_state_dataset, train_value=False)
+    assert unranked.config.num_candidates == 1  # nothing to rank by
+    explicit, *_ = policy_and_batch("diffuser", pusht_state_dataset, num_candidates=3)
+    assert explicit.config.num_candidates == 3
+
+
 def test_diffuser_goal_is_inpainted_at_the_last_step(pusht_state_dataset):
     # Goal: the block position (environment_state dims 2, 3 in pusht's keypoint layout are not the
     # block centre, but any observation key of matching size serves to check the mechanism).

@@ -70,8 +70,8 @@ def test_decision_diffuser_on_unlabelled_dataset_names_the_key_and_the_command(t
     # One line at the end, exit status 2, as for a bad flag: no traceback from inside LeRobot.
     assert result.returncode == 2, result.stderr[-3000:]
     last = result.stderr.strip().splitlines()[-1]
-    assert last.startswith("error: decision_diffuser conditions on returns-to-go")
-    assert "observation.return_to_go" in last and "lerobot-diffuser-label-returns" in last
+    assert last.startswith("error: decision_diffuser conditions on `observation.episode_return`, which the dataset lacks")
+    assert "lerobot-diffuser-label-returns" in last
     assert "Traceback" not in result.stderr
 
 

@@ -1,6 +1,6 @@
 # The project's comparison on ObstacleReach (state-based): the checkpoints of configs/train/*.json
 # next to the built-in baselines, on the held-out `test` panel (50 seeds, disjoint from collection).
-# Every setting here was chosen on the `validation` panel (configs/eval/obstacle_reach_validation_*.yaml).
+# Settings were chosen on the `validation` panel (configs/eval/obstacle_reach_validation_*.yaml).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach.yaml
 env:
   type: robosuite
@@ -8,8 +8,9 @@ env:
   obs_type: state
 policies:
   diffusion: outputs/train/obstacle_reach_diffusion
-  diffuser: outputs/train/obstacle_reach_diffuser
-  diffuser_guided_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=16
+  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
+  diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16
+  diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=16
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
   decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=16 --feasibility.collision=true --feasibility.fallback=resample
   mpc: builtin
@@ -17,6 +18,4 @@ policies:
 seeds: test
 perturbations:
   - none
-  - obs_noise=0.02
-  - action_delay=2
 output_dir: outputs/eval/obstacle_reach

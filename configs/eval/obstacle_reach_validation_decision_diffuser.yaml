@@ -1,8 +1,8 @@
 # Tuning Decision Diffuser on the `validation` panel (2000000-2000049), disjoint from the `test`
 # panel of the README's tables: which return label it conditions on (episode return or return-to-go),
-# what its U-Net predicts (clean states or noise, at the same 1000-step budget), replanning every
-# step against every 8 (at 4 denoising steps, which keeps it affordable), denoising steps, and warm-started replanning. The Decision Diffuser rows of
-# configs/eval/obstacle_reach.yaml were chosen from this artifact.
+# what its U-Net predicts (clean states or noise, at the same 1000-step budget), 4 denoising steps
+# against its default 20, and replanning every step against every 8 (at 4 steps, to keep it
+# affordable). Decision Diffuser's defaults were chosen from this artifact.
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_validation_decision_diffuser.yaml
 env:
   type: robosuite
@@ -14,7 +14,6 @@ policies:
   dd_episode_return_epsilon: outputs/train/obstacle_reach_decision_diffuser_epsilon
   dd_4_steps: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4
   dd_4_steps_replan_every_step: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4 --n_action_steps=1
-  dd_warm_start: outputs/train/obstacle_reach_decision_diffuser --warm_start=true
 seeds: validation
 perturbations:
   - none

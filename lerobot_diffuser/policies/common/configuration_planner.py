@@ -67,8 +67,8 @@ class PlannerConfig(DiffusionConfig):
     warm_start: bool = False
     # Training timestep a warm start re-noises to; it runs the schedule's steps at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10 steps over 100).
     warm_start_timestep: int = 39
-    # Plans drawn per planning step in one batch (the observation is encoded once); ranked or filtered before one runs.
-    num_candidates: int = 1
+    # Plans drawn per planning step in one batch (the observation is encoded once); ranked or filtered before one runs (default 1; diffuser: None = 16 with a value head, else 1).
+    num_candidates: int | None = 1
     # Explicit checks on the candidates (--policy.feasibility.*); all off by default.
     feasibility: FeasibilityConfig = field(default_factory=FeasibilityConfig)
     # Filled by validate_features: dataset labels used as conditions (see take_condition_feature).
@@ -101,7 +101,7 @@ class PlannerConfig(DiffusionConfig):
             )
         if self.n_action_steps < 1 or self.n_obs_steps < 1:
             raise ValueError("`n_action_steps` and `n_obs_steps` must be >= 1.")
-        if self.num_candidates < 1:
+        if self.num_candidates is not None and self.num_candidates < 1:
             raise ValueError(f"`num_candidates` must be >= 1, got {self.num_candidates}.")
         if self.sampling_temperature <= 0:
             raise ValueError(f"`sampling_temperature` must be > 0, got {self.sampling_temperature}.")

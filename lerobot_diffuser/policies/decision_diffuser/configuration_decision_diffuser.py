@@ -108,10 +108,16 @@ class DecisionDiffuserConfig(PlannerConfig):
     def validate_features(self) -> None:
         super().validate_features()
         if not self.take_condition_feature(self.return_key):
+            labels = sorted(self.condition_features or {})
+            instead = (
+                f"or pass --policy.return_key={labels[0]} (a return label the dataset has)"
+                if labels
+                else "or point --policy.return_key at the return feature your dataset has"
+            )
             raise ValueError(
-                f"decision_diffuser conditions on returns-to-go, but the dataset has no `{self.return_key}` "
-                f"feature (input features: {sorted(self.input_features or {})}). Label the dataset first: "
+                f"decision_diffuser conditions on `{self.return_key}`, which the dataset lacks (return labels: "
+                f"{labels}; input features: {sorted(self.input_features or {})}). Label the dataset first: "
                 f"`{RETURN_LABEL_COMMAND} --repo_id=... --root=IN --output_repo_id=... --output_root=OUT "
-                f"--reward.type=sparse_success`, then train on OUT; or point --policy.return_key at the "
-                "returns-to-go feature your dataset has."
+                f"--reward.type=sparse_success` (it writes observation.episode_return and "
+                f"observation.return_to_go), then train on OUT; {instead}."
             )

@@ -5,6 +5,10 @@ from lerobot.configs import PreTrainedConfig
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 
 
+# Candidates drawn and ranked by the value head when one is trained (measured: README, Results).
+RANKED_CANDIDATES = 16
+
+
 @PreTrainedConfig.register_subclass("diffuser")
 @dataclass
 class DiffuserConfig(PlannerConfig):
@@ -108,7 +112,10 @@ class DiffuserConfig(PlannerConfig):
             from its `meta/returns.json` at training time (saved in config.json), which converts
             guide_scale as above.
         num_candidates: plans drawn per planning step in one batch; ranked by the value head when
-            trained, otherwise candidate 0 runs (default 1).
+            trained, otherwise candidate 0 runs. Default None: 16 when the value head is trained (the
+            reference ranks 64), else 1. Measured on ObstacleReach's validation panel (1000-step
+            checkpoint, unguided): 16 ranked candidates 78% success / 16% collisions against one
+            candidate's 66% / 36%, for about 2.5x the planning time (README, Results).
 
     Feasibility (`--policy.feasibility.*`, see lerobot_diffuser/feasibility/config.py): explicit
         checks (action bounds, rate limits, workspace, collision, latency budget) that decide which
@@ -121,6 +128,9 @@ class DiffuserConfig(PlannerConfig):
     clip_sample: bool = True
     # Loss weight of the first planned action (the one that runs; paper: 10).
     action_weight: float = 10.0
+
+    # Plans drawn per planning step in one batch, ranked by the value head; None = 16 when the value head is trained, else 1 (default None).
+    num_candidates: int | None = None
 
     # Observation key holding a goal for the last planned state (e.g. a target position); None = no goal.
     goal_feature: str | None = None
@@ -155,6 +165,8 @@ class DiffuserConfig(PlannerConfig):
             )
         if self.train_value is None:
             self.train_value = has_value
+        if self.num_candidates is None:
+            self.num_candidates = RANKED_CANDIDATES if self.train_value else 1
         if self.goal_feature is not None:
             if self.goal_feature not in self.input_features:
                 raise ValueError(

@@ -1,0 +1,18 @@
+# The comparison of configs/eval/obstacle_reach.yaml under perturbations, on the same held-out
+# `test` panel: 2 cm of observation noise and a 2-step action delay, applied identically to every row.
+#   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_perturbed.yaml
+env:
+  type: robosuite
+  task: ObstacleReach
+  obs_type: state
+policies:
+  diffusion: outputs/train/obstacle_reach_diffusion
+  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
+  mpc: builtin
+  expert: builtin
+seeds: test
+perturbations:
+  - obs_noise=0.02
+  - action_delay=2
+output_dir: outputs/eval/obstacle_reach_perturbed
