@@ -7,7 +7,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
+  diffuser: outputs/train/obstacle_reach_diffuser
   diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16
   diffuser_guided_0.1: outputs/train/obstacle_reach_diffuser --guide_scale=0.1
   diffuser_guided_0.1_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=16
