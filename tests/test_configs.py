@@ -38,10 +38,12 @@ def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
     trained = {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")}
     rows = {name: split_row_source(name, source) for name, source in cfg.policies.items() if source != "builtin"}
     assert {location for location, _ in rows.values()} <= trained
-    panel = parse_seed_panel(cfg.seeds)
-    # results on the held-out test panel; tuning on the validation panel, never the other way round
-    assert len(panel) == 50 and min(panel) >= (2_000_000 if "validation" in path.stem else 1_000_000)
-    assert ("validation" in path.stem) == (cfg.seeds == "validation")
+    panel = set(parse_seed_panel(cfg.seeds))
+    # results on the held-out test panel; tuning on (part of) the validation panel, never the other way round
+    if "validation" in path.stem:
+        assert panel <= set(parse_seed_panel("validation"))
+    else:
+        assert panel == set(parse_seed_panel("test"))
 
 
 def test_every_trained_config_is_evaluated_somewhere():

@@ -1,5 +1,6 @@
 # The comparison of configs/eval/obstacle_reach.yaml under perturbations, on the same held-out
-# `test` panel: 2 cm of observation noise and a 2-step action delay, applied identically to every row.
+# `test` panel: 2 cm of observation noise and a 2-step action delay, applied identically to every row
+# (the expert under both is in configs/eval/baselines.yaml).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_perturbed.yaml
 env:
   type: robosuite
@@ -10,7 +11,6 @@ policies:
   diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
   mpc: builtin
-  expert: builtin
 seeds: test
 perturbations:
   - obs_noise=0.02

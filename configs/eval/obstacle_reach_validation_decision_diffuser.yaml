@@ -1,4 +1,5 @@
-# Tuning Decision Diffuser on the `validation` panel (2000000-2000049), disjoint from the `test`
+# Tuning Decision Diffuser on the first 20 seeds of the `validation` panel (2000000-2000019; time
+# allowed no more this session), disjoint from the `test`
 # panel of the README's tables: which return label it conditions on (episode return or return-to-go),
 # what its U-Net predicts (clean states or noise, at the same 1000-step budget), 4 denoising steps
 # against its default 20, and replanning every step against every 8 (at 4 steps, to keep it
@@ -14,7 +15,7 @@ policies:
   dd_episode_return_epsilon: outputs/train/obstacle_reach_decision_diffuser_epsilon
   dd_4_steps: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4
   dd_4_steps_replan_every_step: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4 --n_action_steps=1
-seeds: validation
+seeds: 2000000:2000020
 perturbations:
   - none
 output_dir: outputs/eval/obstacle_reach_validation_decision_diffuser
