@@ -1,6 +1,7 @@
 # The project's comparison on ObstacleReach (state-based): the checkpoints of configs/train/*.json
 # next to the built-in baselines, on the held-out `test` panel (50 seeds, disjoint from collection).
-# Settings were chosen on the `validation` panel (configs/eval/obstacle_reach_validation_*.yaml).
+# Settings were chosen on the `validation` panel (configs/eval/obstacle_reach_validation_*.yaml):
+# guide_scale=10 was the best value-guidance scale measured there (0.1, 1, 10).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach.yaml
 env:
   type: robosuite
@@ -10,7 +11,8 @@ policies:
   diffusion: outputs/train/obstacle_reach_diffusion
   diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
   diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16
-  diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=16
+  diffuser_guided: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=1
+  diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=16
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
   decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=16 --feasibility.collision=true --feasibility.fallback=resample
   mpc: builtin

@@ -1,0 +1,15 @@
+# Diffuser's value-guidance scale on the `validation` panel (2000000-2000049), after
+# configs/eval/obstacle_reach_validation_diffuser.yaml found the paper's 0.1 indistinguishable from
+# unguided on this checkpoint: one candidate, larger steps along the value gradient.
+#   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_validation_guidance.yaml
+env:
+  type: robosuite
+  task: ObstacleReach
+  obs_type: state
+policies:
+  diffuser_guided_1: outputs/train/obstacle_reach_diffuser --guide_scale=1.0
+  diffuser_guided_10: outputs/train/obstacle_reach_diffuser --guide_scale=10.0
+seeds: validation
+perturbations:
+  - none
+output_dir: outputs/eval/obstacle_reach_validation_guidance
