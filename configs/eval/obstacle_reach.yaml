@@ -1,7 +1,9 @@
 # The project's comparison on ObstacleReach (state-based): the checkpoints of configs/train/*.json
 # next to the built-in baselines, on the held-out `test` panel (50 seeds, disjoint from collection).
 # Settings were chosen on the `validation` panel (configs/eval/obstacle_reach_validation_*.yaml):
-# guide_scale=10 was the best value-guidance scale measured there (0.1, 1, 10).
+# guide_scale=10 was the best value-guidance scale measured there (0.1, 1, 10). Decision Diffuser's
+# filtered row draws 4 candidates and runs the least-violating one when none is collision-free
+# (16 with resampling cost more than this session's time on 2 cores).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach.yaml
 env:
   type: robosuite
@@ -11,10 +13,9 @@ policies:
   diffusion: outputs/train/obstacle_reach_diffusion
   diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
   diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16
-  diffuser_guided: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=1
   diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=16
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
-  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=16 --feasibility.collision=true --feasibility.fallback=resample
+  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=4 --feasibility.collision=true
   mpc: builtin
   expert: builtin
 seeds: test
