@@ -31,6 +31,7 @@ from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
 
 CAMERA = "observation.images.front"
 RETURN_KEY = "observation.return_to_go"
+EPISODE_RETURN_KEY = "observation.episode_return"  # what decision_diffuser conditions on by default
 STATE_DIM, ACTION_DIM, HORIZON, N_OBS = 9, 7, 16, 2
 
 
@@ -41,6 +42,7 @@ def features(with_return: bool):
     }
     if with_return:
         inputs[RETURN_KEY] = PolicyFeature(type=FeatureType.STATE, shape=(1,))
+        inputs[EPISODE_RETURN_KEY] = PolicyFeature(type=FeatureType.STATE, shape=(1,))
     return inputs, {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(ACTION_DIM,))}
 
 
@@ -105,6 +107,7 @@ def training_samples_per_s(policy, batch_size: int = 32, steps: int = 5) -> floa
         ACTION: torch.randn(batch_size, HORIZON, ACTION_DIM),
         "action_is_pad": torch.zeros(batch_size, HORIZON, dtype=torch.bool),
         RETURN_KEY: torch.rand(batch_size, steps_t),
+        EPISODE_RETURN_KEY: torch.rand(batch_size, steps_t),
     }
     if isinstance(policy, DiffusionPolicy):  # Diffusion Policy loads n_obs_steps frames, not the whole window
         batch = {

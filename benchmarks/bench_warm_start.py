@@ -38,6 +38,7 @@ def make(name: str):
     config.input_features = {
         OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(STATE_DIM,)),
         "observation.return_to_go": PolicyFeature(type=FeatureType.STATE, shape=(1,)),
+        "observation.episode_return": PolicyFeature(type=FeatureType.STATE, shape=(1,)),
     }
     config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(ACTION_DIM,))}
     return policy_class(config).eval()

@@ -6,7 +6,8 @@ It is not an expert that solves PushT; it gives real, reproducible, pusht-shaped
 (image 96x96, agent position, 2-d position actions) that `lerobot-eval --env.type=pusht` can
 close the loop on. `collect_and_label_pusht` then labels it with the project's own return labeller
 (`lerobot-diffuser-label-returns`, reward spec `dataset`: PushT's coverage reward), which adds
-`observation.return_to_go`, the key Decision Diffuser reads, and `meta/returns.json`.
+`observation.return_to_go` and `observation.episode_return` (the condition Decision Diffuser reads by
+default), and `meta/returns.json`.
 """
 
 from pathlib import Path

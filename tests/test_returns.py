@@ -320,7 +320,10 @@ def test_decision_diffuser_trains_on_the_output_through_lerobot_train(tmp_path):
     # the checkpoint knows what its target_return means: the spec and scale of meta/returns.json
     config = json.loads((tmp_path / "train/checkpoints/last/pretrained_model/config.json").read_text())
     metadata = load_return_metadata(tmp_path / "labelled")
-    assert config["return_key"] == RETURN_TO_GO_KEY and RETURN_TO_GO_KEY in config["condition_features"]
+    # the default condition is the episode return; both labels are conditions, neither an observation
+    assert config["return_key"] == EPISODE_RETURN_FEATURE
+    assert {RETURN_TO_GO_KEY, EPISODE_RETURN_FEATURE} <= set(config["condition_features"])
+    assert not {RETURN_TO_GO_KEY, EPISODE_RETURN_FEATURE} & set(config["input_features"])
     assert config["return_spec"] == metadata["reward_spec"]
     assert config["return_discount"] == metadata["discount"]
-    assert config["return_normalisation"] == metadata["normalisation"]
+    assert config["return_normalisation"] == metadata["episode_return_normalisation"]

@@ -15,7 +15,7 @@ class DecisionDiffuserConfig(PlannerConfig):
     Decision Making?").
 
     Denoises future *states* only ([robot state, environment state] for `horizon` steps, the current
-    state inpainted at step 0), conditioned on a desired return-to-go through classifier-free
+    state inpainted at step 0), conditioned on a desired return through classifier-free
     guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
     a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
     each control step k from the *observed* state s_k and the plan's state s_{k+1} (as Ajay et al.
@@ -24,14 +24,21 @@ class DecisionDiffuserConfig(PlannerConfig):
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 
     Return conditioning:
-        return_key: the dataset's returns-to-go feature (default "observation.return_to_go", as
-            written by `lerobot-diffuser-label-returns`, normalised there to [0, 1] with 1.0 = the best
-            return-to-go in the data). It is a condition, not an observation: it is not normalised
-            again and is not read from the environment.
-        target_return: the return-to-go asked for at inference, in the same units (default 1.0).
+        return_key: the dataset's return label that conditions the plan (default
+            "observation.episode_return": the return of the frame's whole episode, as written by
+            `lerobot-diffuser-label-returns`, normalised there to [0, 1] with 1.0 = the best episode;
+            "observation.return_to_go" is the discounted return-to-go, the paper's label). The
+            default asks for a condition the data shows from any state of a good episode: on the
+            ObstacleReach collection (composite reward, time penalty 0.01) no episode starts with a
+            normalised return-to-go of 0.95 or more, while 44% start with an episode return that
+            high; closed-loop runs at this project's 1000-step budget did not separate the two
+            (README, Results). It is a condition, not an observation: it is not normalised again and
+            is not read from the environment.
+        target_return: the return asked for at inference, in return_key's units (default 1.0).
         condition_dropout: probability of dropping the return condition in training, which teaches
             the unconditional model used by classifier-free guidance (paper: 0.25).
-        guidance_weight: classifier-free guidance weight w, eps = eps_u + w (eps_c - eps_u) (default 1.2).
+        guidance_weight: classifier-free guidance weight w, out = out_u + w (out_c - out_u) on the U-Net's
+            output (noise or clean states) (default 1.2).
         sampling_temperature: scales the initial and injected noise (paper: 0.5).
         ddim_eta / num_inference_steps: DD's own defaults 1.0 and 20 (Diffuser's: 0 and 10). The
             paper's low temperature scales DDPM's noise at every step; with eta = 0 DDIM injects
@@ -46,7 +53,12 @@ class DecisionDiffuserConfig(PlannerConfig):
             `meta/returns.json` at training time, so that a checkpoint says what `target_return` means.
 
     Diffusion:
-        prediction_type: "epsilon" (default, as the paper) or "sample".
+        prediction_type: "sample" (default: the U-Net predicts the clean states, as Diffuser's does)
+            or "epsilon" (the noise, as Ajay et al.). Measured on ObstacleReach at the same 1000-step
+            budget: the epsilon model's plans were 20x further from the data's futures (mean squared
+            error 0.155 against 0.0077, normalised units) and far rougher (mean squared second
+            difference 0.23 against 0.0099); an epsilon model needs many more steps to learn the
+            low-noise end, which is what a plan's last reverse steps use.
         ema_decay / ema_start_step: the weight average that plans, as in `DiffuserConfig` (defaults
             0.995 and 2000, the paper's code).
 
@@ -61,16 +73,16 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
-    # What the U-Net predicts: "epsilon" (the noise, as the paper) or "sample" (the clean states).
-    prediction_type: str = "epsilon"
+    # What the U-Net predicts: "sample" (the clean states; learns faster, see the docstring) or "epsilon" (the noise, as the paper) (default "sample").
+    prediction_type: str = "sample"
     # Clip predicted clean states to the normalised range [-1, 1].
     clip_sample: bool = True
     # Scale of the initial and injected noise (paper: 0.5).
     sampling_temperature: float = 0.5
 
-    # The dataset's returns-to-go feature (as written by lerobot-diffuser-label-returns, in [0, 1]); a condition, not an observation.
-    return_key: str = "observation.return_to_go"
-    # Return-to-go asked for at inference, in return_key's units (1.0 = the best in the training data).
+    # The dataset's return label that conditions the plan (written by lerobot-diffuser-label-returns, in [0, 1]): observation.episode_return or observation.return_to_go; a condition, not an observation (default observation.episode_return).
+    return_key: str = "observation.episode_return"
+    # Return asked for at inference, in return_key's units (1.0 = the best in the training data).
     target_return: float = 1.0
     # Probability of dropping the return condition in training, which teaches the unconditional model for guidance (paper: 0.25).
     condition_dropout: float = 0.25
