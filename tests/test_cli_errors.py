@@ -235,7 +235,7 @@ def test_lerobot_train_help_shows_our_text_for_our_flags():
         print_scoped_help(TrainPipelineConfig, ["--policy.type=decision_diffuser"])
     text = " ".join(out.getvalue().split())
     assert "--policy.n_obs_steps int Frames of camera / state history" in text
-    assert "--policy.target_return float Return-to-go asked for at inference" in text
+    assert "--policy.target_return float Return asked for at inference" in text
     assert "--policy.condition_dropout float Probability of dropping the return condition" in text
 
 
