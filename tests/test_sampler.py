@@ -115,6 +115,8 @@ def _gaussian_data_denoiser(scheduler, data_std: float):
     def denoise_fn(x_t, t, condition, drop):
         alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
         x0 = alpha_bar.sqrt() * data_std**2 * x_t / (alpha_bar * data_std**2 + 1 - alpha_bar)
+        if scheduler.config.prediction_type == "sample":
+            return x0
         return (x_t - alpha_bar.sqrt() * x0) / (1 - alpha_bar).sqrt()
 
     return denoise_fn
@@ -180,7 +182,8 @@ def test_raising_guide_scale_raises_the_value_of_plans_and_keeps_the_inpainting(
 
 
 def _two_mode_denoiser(scheduler, mode: float = 0.6, mode_std: float = 0.1):
-    """The exact epsilon predictor for data whose every entry is +-mode (equal odds) plus N(0, mode_std^2)."""
+    """The exact denoiser for data whose every entry is +-mode (equal odds) plus N(0, mode_std^2),
+    predicting what the scheduler expects (the clean sample or the noise)."""
 
     def denoise_fn(x_t, t, condition, drop):
         alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
@@ -188,6 +191,8 @@ def _two_mode_denoiser(scheduler, mode: float = 0.6, mode_std: float = 0.1):
         centres = (-mode, mode)
         weights = torch.softmax(torch.stack([-((x_t - alpha_bar.sqrt() * c) ** 2) / (2 * variance) for c in centres]), dim=0)
         x0 = sum(w * (c + alpha_bar.sqrt() * mode_std**2 * (x_t - alpha_bar.sqrt() * c) / variance) for w, c in zip(weights, centres, strict=True))
+        if scheduler.config.prediction_type == "sample":
+            return x0
         return (x_t - alpha_bar.sqrt() * x0) / (1 - alpha_bar).sqrt()
 
     return denoise_fn
