@@ -169,6 +169,7 @@ def _policy(policy_type, **overrides):
         OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(2,)),
         ENV_STATE: PolicyFeature(type=FeatureType.ENV, shape=(4,)),
         "observation.return_to_go": PolicyFeature(type=FeatureType.STATE, shape=(1,)),
+        "observation.episode_return": PolicyFeature(type=FeatureType.STATE, shape=(1,)),
     }
     config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
     stats = {key: {"min": -torch.ones(2), "max": torch.ones(2)} for key in (OBS_STATE, ACTION)}
