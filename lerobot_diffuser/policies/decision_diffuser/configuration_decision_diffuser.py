@@ -119,6 +119,8 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     def validate_features(self) -> None:
         super().validate_features()
+        if self.num_candidates is None:  # the shared field allows None for Diffuser's value-head default
+            self.num_candidates = 1
         if not self.take_condition_feature(self.return_key):
             labels = sorted(self.condition_features or {})
             instead = (
