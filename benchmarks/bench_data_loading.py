@@ -1,36 +1,40 @@
-"""What LeRobot issue 2794 costs a planner: every `observation.*` key gets the same delta indices,
-so a planner's window (history + horizon) loads horizon + n_obs_steps - 1 camera frames per sample
-where Diffusion Policy loads n_obs_steps.
+"""Data loading per training sample: the planners against Diffusion Policy, before and after the
+per-feature windows that fix LeRobot issue 2794 for them.
 
-Writes a small real PushT image dataset (LeRobot's pusht simulator, images stored as PNG in the
-parquet files, as our collectors do for small datasets) and times `LeRobotDataset.__getitem__`
-with each policy's delta timestamps.
+LeRobot gives every `observation.*` key the same delta indices, so with LeRobot's own windows a
+planner (history + horizon) loaded horizon + n_obs_steps - 1 camera frames per sample where
+Diffusion Policy loads n_obs_steps, and queried both return labels over the whole window.
+`lerobot_diffuser.policies.common.delta_timestamps` gives cameras their history only and the
+labels their current frame (what `lerobot-train` now does for a planner).
 
-    python benchmarks/bench_data_loading.py [--samples 200]
+Writes small real PushT datasets (LeRobot's pusht simulator; images stored as PNG in the parquet
+files, as our collectors do for small datasets), labels them with returns, and times
+`LeRobotDataset.__getitem__` with each policy's delta timestamps, one process.
+
+    python benchmarks/bench_data_loading.py [--samples 300]
 """
 
 import argparse
+import platform
 import tempfile
 import time
 from pathlib import Path
 
+import torch
 from lerobot.configs import FeatureType, PolicyFeature
-from lerobot.datasets import (
-    LeRobotDataset,
-    LeRobotDatasetMetadata,
-    resolve_delta_timestamps,
-)
+from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 
-from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
-from lerobot_diffuser.pusht_data import collect_pusht
+from lerobot_diffuser.policies.common import delta_timestamps
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
+    DecisionDiffuserConfig,
+)
+from lerobot_diffuser.pusht_data import collect_and_label_pusht
 
 REPO_ID = "local/pusht_bench"
 
 
-def samples_per_s(config, root: Path, samples: int) -> float:
-    meta = LeRobotDatasetMetadata(REPO_ID, root=root)
-    dataset = LeRobotDataset(REPO_ID, root=root, delta_timestamps=resolve_delta_timestamps(config, meta))
+def samples_per_s(dataset: LeRobotDataset, samples: int) -> float:
     indices = [i % len(dataset) for i in range(0, samples * 7, 7)]
     dataset[indices[0]]
     start = time.perf_counter()
@@ -41,21 +45,33 @@ def samples_per_s(config, root: Path, samples: int) -> float:
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--samples", type=int, default=200)
+    parser.add_argument("--samples", type=int, default=300)
     args = parser.parse_args()
+    torch.set_num_threads(1)
+    common = dict(device="cpu", horizon=16, n_obs_steps=2, n_action_steps=8)
+    rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        root = Path(tmp) / "pusht"
-        collect_pusht(root, repo_id=REPO_ID, episodes=10, max_steps=60, with_images=True)
-        common = dict(device="cpu", horizon=16, n_obs_steps=2, n_action_steps=8)
-        configs = {
-            "diffusion_policy (2 frames)": DiffusionConfig(**common, pretrained_backbone_weights=None),
-            "diffuser / decision_diffuser (17 frames)": DiffuserConfig(**common),
-        }
-        for config in configs.values():
-            config.input_features = {"observation.image": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 96, 96))}
-        rates = {name: samples_per_s(config, root, args.samples) for name, config in configs.items()}
-    for name, rate in rates.items():
-        print(f"{name:42s} {rate:7.1f} samples/s")
+        for with_images in (True, False):
+            root = Path(tmp) / f"pusht_{'image' if with_images else 'state'}"
+            collect_and_label_pusht(root, repo_id=REPO_ID, episodes=10, max_steps=60, with_images=with_images)
+            meta = LeRobotDatasetMetadata(REPO_ID, root=root)
+            diffusion = DiffusionConfig(**common, pretrained_backbone_weights=None)
+            planner = DecisionDiffuserConfig(**common)
+            if with_images:
+                diffusion.input_features = {"observation.image": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 96, 96))}
+            lerobot_windows = delta_timestamps._lerobot_resolve_delta_timestamps
+            variants = {
+                "diffusion_policy": lerobot_windows(diffusion, meta),
+                "planner, LeRobot's windows (issue 2794)": lerobot_windows(planner, meta),
+                "planner, per-feature windows": delta_timestamps.resolve_delta_timestamps(planner, meta),
+            }
+            for name, deltas in variants.items():
+                dataset = LeRobotDataset(REPO_ID, root=root, delta_timestamps=deltas)
+                frames = {key: len(value) for key, value in deltas.items()}
+                rows.append((with_images, name, samples_per_s(dataset, args.samples), frames))
+    for with_images, name, rate, frames in rows:
+        print(f"{'camera' if with_images else 'state-only':10s} {name:42s} {rate:7.1f} samples/s  frames per key {frames}")
+    print(f"machine: {platform.processor() or platform.machine()}, one process, torch {torch.__version__}")
 
 
 if __name__ == "__main__":

@@ -3,13 +3,10 @@
 from pathlib import Path
 
 import torch
-from lerobot.datasets import (
-    LeRobotDataset,
-    LeRobotDatasetMetadata,
-    resolve_delta_timestamps,
-)
+from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
 from lerobot.policies.factory import make_policy, make_pre_post_processors
 
+from lerobot_diffuser.policies.common.delta_timestamps import resolve_delta_timestamps
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
     DecisionDiffuserConfig,
 )
@@ -38,3 +35,12 @@ def policy_and_batch(policy_type: str, root: Path, batch_size: int = 8, **overri
     dataset = LeRobotDataset(REPO_ID, root=root, delta_timestamps=resolve_delta_timestamps(config, meta))
     raw = next(iter(torch.utils.data.DataLoader(dataset, batch_size=batch_size, shuffle=False)))
     return policy, preprocessor(raw), preprocessor, postprocessor, dataset
+
+
+def current_observation(batch: dict, n_obs_steps: int = 2) -> dict:
+    """The current frame of a training batch, as an env observation after the preprocessor.
+
+    Windowed keys (those with a padding mask) start with the history; the others (return labels,
+    which lerobot-train loads unwindowed for a planner) are the current frame already."""
+    keys = [k for k in batch if k.startswith("observation.") and not k.endswith("_is_pad")]
+    return {k: batch[k][:, n_obs_steps - 1] if f"{k}_is_pad" in batch else batch[k] for k in keys}

@@ -4,7 +4,7 @@ import dataclasses
 
 import torch
 from cli_helpers import run_cli, train_args
-from policy_helpers import policy_and_batch
+from policy_helpers import current_observation, policy_and_batch
 from safetensors.torch import load_file
 from torch import nn
 
@@ -36,7 +36,7 @@ def test_policy_plans_with_the_average_once_it_has_one(pusht_state_dataset):
     assert sum(p.numel() for p in policy.get_optim_params()) == sum(p.numel() for p in policy.model.parameters())
     policy.config.num_candidates = 3  # settings changed on the policy reach the averaged model
     policy.eval()
-    policy.predict_action_chunk({k: v[:, 1] for k, v in batch.items() if k.startswith("observation.") and "pad" not in k})
+    policy.predict_action_chunk(current_observation(batch))
     assert policy.last_plan.num_candidates == 3
 
 
@@ -64,7 +64,7 @@ def test_lerobot_train_saves_the_average_plans_with_it_and_resumes_it(pusht_stat
     plain = DiffuserPolicy.from_pretrained(checkpoint, config=dataclasses.replace(policy.config, ema_decay=None))
     assert plain.ema is None and plain.planning_model is plain.model
     _, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset, batch_size=2)
-    observation = {k: v[:, 1] for k, v in batch.items() if k.startswith("observation.") and "pad" not in k}
+    observation = current_observation(batch)
     with_trained_weights = _planning_chunk(plain, observation)
     plain.model.load_state_dict({k[len(EMA):]: v for k, v in saved.items() if k.startswith(EMA)})
     with_averaged_weights = _planning_chunk(plain, observation)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import torch
-from policy_helpers import policy_and_batch
+from policy_helpers import current_observation, policy_and_batch
 
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
 from lerobot_diffuser.feasibility.filters import (
@@ -68,7 +68,7 @@ def test_feasibility_config_rejects_incomplete_settings():
 
 def _plan(policy, batch, seed=0):
     policy.eval()
-    observation = {k: v[:, 1] for k, v in batch.items() if k.startswith("observation.") and not k.endswith("_is_pad")}
+    observation = current_observation(batch)
     torch.manual_seed(seed)
     chunk = policy.predict_action_chunk(observation)
     return chunk, policy.last_plan

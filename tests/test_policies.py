@@ -7,7 +7,7 @@ import pytest
 import torch
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.utils.constants import ACTION, OBS_STATE
-from policy_helpers import make_config, policy_and_batch
+from policy_helpers import current_observation, make_config, policy_and_batch
 
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import (
@@ -16,12 +16,6 @@ from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser impo
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
 
 POLICY_CLASSES = {"diffuser": DiffuserPolicy, "decision_diffuser": DecisionDiffuserPolicy}
-
-
-def _observation(batch, n_obs_steps=2):
-    """The current frame of a training batch, as an env observation after the preprocessor."""
-    keys = [k for k in batch if k.startswith("observation.") and not k.endswith("_is_pad")]
-    return {k: batch[k][:, n_obs_steps - 1] for k in keys}
 
 
 @pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
@@ -35,7 +29,7 @@ def test_save_load_round_trip_gives_same_parameters_and_actions(policy_type, pus
     assert original_state.keys() == reloaded_state.keys()
     assert all(torch.equal(original_state[k], reloaded_state[k]) for k in original_state)
 
-    observation = _observation(batch)
+    observation = current_observation(batch)
     torch.manual_seed(7)
     first = policy.predict_action_chunk(observation)
     torch.manual_seed(7)
@@ -70,7 +64,7 @@ def test_loss_decreases_on_a_tiny_dataset(policy_type, pusht_state_dataset):
 def test_select_action_replans_every_n_action_steps(pusht_state_dataset):
     policy, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset, batch_size=2)
     policy.eval()
-    observation = _observation(batch)
+    observation = current_observation(batch)
     plans = []
     for _ in range(8):
         action = policy.select_action(dict(observation))
@@ -84,7 +78,7 @@ def test_select_action_replans_every_n_action_steps(pusht_state_dataset):
 def test_plan_record_holds_all_candidates_in_physical_units(policy_type, pusht_state_dataset):
     policy, batch, _, postprocessor, dataset = policy_and_batch(policy_type, pusht_state_dataset, num_candidates=5)
     policy.eval()
-    observation = _observation(batch)
+    observation = current_observation(batch)
     chunk = policy.predict_action_chunk(observation)
     record = policy.last_plan
     planned_horizon = 8 if policy_type == "diffuser" else 7
@@ -111,7 +105,7 @@ def test_plan_record_holds_all_candidates_in_physical_units(policy_type, pusht_s
 def test_diffuser_draws_and_ranks_16_candidates_by_default_when_its_value_head_is_trained(pusht_state_dataset):
     ranked, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset)
     assert ranked.config.train_value and ranked.config.num_candidates == 16
-    record = ranked.eval().plan(_observation(batch))
+    record = ranked.eval().plan(current_observation(batch))
     assert record.scores.shape == (8, 16)
     np.testing.assert_array_equal(record.chosen_index, record.scores.argmax(axis=1))
     unranked, *_ = policy_and_batch("diffuser", pusht_state_dataset, train_value=False)
@@ -127,7 +121,7 @@ def test_diffuser_goal_is_inpainted_at_the_last_step(pusht_state_dataset):
         "diffuser", pusht_state_dataset, goal_feature=OBS_STATE, goal_state_dims=[2, 3], num_candidates=2
     )
     policy.eval()
-    policy.predict_action_chunk(_observation(batch))
+    policy.predict_action_chunk(current_observation(batch))
     record = policy.last_plan
     np.testing.assert_allclose(
         record.candidate_states[:, :, -1, 2:4], record.observation[OBS_STATE][:, None].repeat(2, 1), atol=1e-3
@@ -215,7 +209,7 @@ def test_solver_and_temperature_are_flags_not_code_paths(solver, pusht_state_dat
     )
     policy.eval()
     torch.manual_seed(0)
-    chunk = policy.predict_action_chunk(_observation(batch))
+    chunk = policy.predict_action_chunk(current_observation(batch))
     assert chunk.shape == (8, 4, 2) and torch.isfinite(chunk).all()
     assert type(policy.model.noise_scheduler).__name__ == f"{solver}Scheduler"
     states = policy.last_plan.candidate_states
@@ -239,7 +233,7 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
 
     monkeypatch.setattr(modeling_diffuser, "sample", spy)
     policy.eval()
-    policy.predict_action_chunk(_observation(batch))
+    policy.predict_action_chunk(current_observation(batch))
     # grad R = span * grad J for our J in [0, 1]: the paper's alpha per unit of raw return.
     assert seen["guide_scale"] == pytest.approx(0.1 * span) and seen["value_fn"] is not None
     assert policy.last_plan.conditioning["value_guidance"]
@@ -248,7 +242,7 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
 def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(pusht_state_dataset):
     policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2)
     policy.eval()
-    observation = _observation(batch)
+    observation = current_observation(batch)
     torch.manual_seed(0)
     first = policy.select_action(dict(observation))
     record = policy.last_plan

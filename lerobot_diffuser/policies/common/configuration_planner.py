@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
-from lerobot.utils.constants import OBS_STATE
+from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_PREFIX, OBS_STATE
 
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
 from lerobot_diffuser.returns import RETURN_CONDITION_KEYS
@@ -216,9 +216,27 @@ class PlannerConfig(DiffusionConfig):
 
     @property
     def observation_delta_indices(self) -> list:
-        # History for conditioning, then the planned window (LeRobot gives every `observation.*` key
-        # these indices, images included: LeRobot issue 2794; see docs/ARCHITECTURE.md).
+        # History for conditioning, then the planned window. LeRobot gives every `observation.*` key
+        # these indices (LeRobot issue 2794); `delta_indices_for` narrows them per feature.
         return list(range(1 - self.n_obs_steps, self.horizon))
+
+    def delta_indices_for(self, key: str, feature: dict) -> list | None:
+        """The frames of dataset feature `key` a training sample needs (None: the current frame only).
+
+        `lerobot-train` asks this through `policies.common.delta_timestamps` for every key LeRobot
+        would window: the planned states get the whole window, cameras their history (the encoder
+        reads no future frame), and every other observation (return labels, a goal) its current
+        frame, which is all the losses read of it.
+        """
+        if key == ACTION:
+            return self.action_delta_indices
+        if not key.startswith(OBS_PREFIX):
+            return None
+        if feature.get("dtype") in ("image", "video"):
+            return list(range(1 - self.n_obs_steps, 1))
+        if key in (OBS_STATE, OBS_ENV_STATE):
+            return self.observation_delta_indices
+        return None
 
     @property
     def action_delta_indices(self) -> list:

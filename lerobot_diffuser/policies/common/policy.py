@@ -50,6 +50,16 @@ def planned_states(batch: dict[str, Tensor], config: PlannerConfig) -> Tensor:
     return torch.cat([batch[key] for key in config.planned_state_features], dim=-1)
 
 
+def current_value(batch: dict[str, Tensor], key: str, n_obs_steps: int) -> Tensor:
+    """A per-frame scalar label (e.g. returns-to-go) at the current step, as (B,): `lerobot-train`
+    loads it unwindowed, (B, 1) (see `PlannerConfig.delta_indices_for`); a batch windowed as
+    LeRobot's default would, (B, n_obs_steps + ..., 1), gives its current frame."""
+    value = batch[key]
+    if value.ndim == 3:
+        value = value[:, n_obs_steps - 1]
+    return value.reshape(-1).float()
+
+
 class PlannerPolicy(PreTrainedPolicy):
     config_class = PlannerConfig
     name = "planner"

@@ -16,6 +16,7 @@ from lerobot_diffuser.policies.common.networks import (
 from lerobot_diffuser.policies.common.policy import (
     PlannedCandidates,
     PlannerPolicy,
+    current_value,
     planned_states,
 )
 from lerobot_diffuser.policies.common.sampler import (
@@ -62,7 +63,7 @@ class DecisionDiffuserModel(nn.Module):
         n_obs = config.n_obs_steps
         observation_cond = self.encode(batch)
         states = planned_states(batch, config)[:, n_obs - 1 :]  # (B, H, S), step 0 = now
-        return_to_go = batch[config.return_key][:, n_obs - 1].reshape(-1).float()
+        return_to_go = current_value(batch, config.return_key, n_obs)
         drop = ReturnCondition.training_drop_mask(states.shape[0], config.condition_dropout, states.device)
         mask, values = self._inpainting(states[:, 0])
 

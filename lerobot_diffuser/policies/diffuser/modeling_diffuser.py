@@ -11,6 +11,7 @@ from lerobot_diffuser.policies.common.networks import ValueHead, make_temporal_u
 from lerobot_diffuser.policies.common.policy import (
     PlannedCandidates,
     PlannerPolicy,
+    current_value,
     planned_states,
 )
 from lerobot_diffuser.policies.common.sampler import (
@@ -82,7 +83,7 @@ class DiffuserModel(nn.Module):
         info = {"diffusion_loss": diffusion_loss.item()}
         loss = diffusion_loss
         if self.value_head is not None:
-            return_to_go = batch[self.config.value_key][:, n_obs - 1].reshape(-1).float()
+            return_to_go = current_value(batch, self.config.value_key, n_obs)
             # The value head learns from the same noisy trajectories it will guide (Janner et al. sec. 3.2).
             value = self.value_head(noisy.detach(), timesteps)
             value_loss = F.mse_loss(value, return_to_go)

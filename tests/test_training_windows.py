@@ -1,0 +1,65 @@
+"""What `lerobot-train` loads per training sample for a planner (LeRobot issue 2794 fixed here).
+
+Built through LeRobot's own `make_dataset(TrainPipelineConfig)`, the call `lerobot-train` makes.
+"""
+
+import pytest
+import torch
+from lerobot.configs.default import DatasetConfig
+from lerobot.configs.train import TrainPipelineConfig
+from lerobot.datasets import factory
+from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
+from policy_helpers import REPO_ID, make_config, policy_and_batch
+
+import lerobot_diffuser  # noqa: F401  (installs the per-feature windows, as LeRobot's plugin discovery does)
+
+H, O = 8, 2  # policy_helpers.TINY: horizon 8, n_obs_steps 2
+
+
+def train_sample(root, policy_config) -> dict:
+    cfg = TrainPipelineConfig(dataset=DatasetConfig(repo_id=REPO_ID, root=str(root)), policy=policy_config)
+    return factory.make_dataset(cfg)[5]
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_a_planner_loads_camera_history_full_state_window_and_current_labels(pusht_image_dataset, policy_type):
+    sample = train_sample(pusht_image_dataset, make_config(policy_type))
+    assert sample["observation.image"].shape[0] == O  # not H + O - 1: the encoder reads the history only
+    assert sample["observation.state"].shape[0] == H + O - 1
+    assert sample["action"].shape[0] == H
+    assert sample["observation.return_to_go"].numel() == 1  # the current frame, unwindowed
+    assert sample["observation.episode_return"].numel() == 1
+    assert "observation.image_is_pad" in sample and "observation.return_to_go_is_pad" not in sample
+
+
+def test_a_planner_loads_the_environment_state_over_its_whole_window(pusht_state_dataset):
+    sample = train_sample(pusht_state_dataset, make_config("decision_diffuser"))
+    assert sample["observation.environment_state"].shape[0] == H + O - 1
+    assert sample["observation.episode_return"].numel() == 1
+
+
+def test_other_policies_keep_lerobots_windows(pusht_image_dataset):
+    config = DiffusionConfig(device="cpu", horizon=8, n_obs_steps=2, n_action_steps=4, pretrained_backbone_weights=None)
+    sample = train_sample(pusht_image_dataset, config)
+    assert sample["observation.image"].shape[0] == O
+    assert sample["observation.return_to_go"].shape[0] == O  # LeRobot windows every observation key
+
+
+def test_the_current_label_is_the_one_a_full_window_gives_at_the_current_frame(pusht_image_dataset):
+    sample = train_sample(pusht_image_dataset, make_config("decision_diffuser"))
+    legacy = train_sample(pusht_image_dataset, DiffusionConfig(device="cpu", horizon=8, n_obs_steps=2, n_action_steps=4))
+    torch.testing.assert_close(sample["observation.return_to_go"], legacy["observation.return_to_go"][O - 1])
+    torch.testing.assert_close(sample["observation.image"], legacy["observation.image"])
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_the_losses_read_a_windowed_and_an_unwindowed_label_alike(pusht_image_dataset, policy_type):
+    policy, batch, *_ = policy_and_batch(policy_type, pusht_image_dataset)
+    assert batch["observation.return_to_go"].numel() == batch["action"].shape[0]
+    labels = ("observation.return_to_go", "observation.episode_return")
+    windowed = {**batch, **{key: batch[key].reshape(-1, 1, 1).expand(-1, O + H - 1, 1) for key in labels}}
+    torch.manual_seed(0)
+    loss, _ = policy.forward(batch)
+    torch.manual_seed(0)
+    loss_windowed, _ = policy.forward(windowed)
+    torch.testing.assert_close(loss, loss_windowed)
