@@ -82,6 +82,7 @@ def main():
             row = {"policy": policy_type, "lerobot_windows": lerobot_windows,
                    **train(policy_type, root, args, lerobot_windows, Path(tmp) / str(i))}
             rows.append(row)
+            print(f"{policy_type}{' (LeRobot windows)' if lerobot_windows else ''}: {row}", flush=True)
     baseline = rows[0]["samples_per_s"]
     for row in rows:
         row["vs_diffusion_policy"] = row["samples_per_s"] / baseline

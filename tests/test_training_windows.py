@@ -57,9 +57,10 @@ def test_the_losses_read_a_windowed_and_an_unwindowed_label_alike(pusht_image_da
     policy, batch, *_ = policy_and_batch(policy_type, pusht_image_dataset)
     assert batch["observation.return_to_go"].numel() == batch["action"].shape[0]
     labels = ("observation.return_to_go", "observation.episode_return")
-    windowed = {**batch, **{key: batch[key].reshape(-1, 1, 1).expand(-1, O + H - 1, 1) for key in labels}}
     torch.manual_seed(0)
     loss, _ = policy.forward(batch)
-    torch.manual_seed(0)
-    loss_windowed, _ = policy.forward(windowed)
-    torch.testing.assert_close(loss, loss_windowed)
+    for shape in [(-1, O + H - 1), (-1, O + H - 1, 1)]:  # LeRobot's windows: a scalar or a (1,) per frame
+        windowed = {**batch, **{key: batch[key].reshape(-1, 1, 1).expand(-1, O + H - 1, 1).reshape(shape) for key in labels}}
+        torch.manual_seed(0)
+        loss_windowed, _ = policy.forward(windowed)
+        torch.testing.assert_close(loss, loss_windowed)

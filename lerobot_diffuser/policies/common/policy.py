@@ -52,10 +52,10 @@ def planned_states(batch: dict[str, Tensor], config: PlannerConfig) -> Tensor:
 
 def current_value(batch: dict[str, Tensor], key: str, n_obs_steps: int) -> Tensor:
     """A per-frame scalar label (e.g. returns-to-go) at the current step, as (B,): `lerobot-train`
-    loads it unwindowed, (B, 1) (see `PlannerConfig.delta_indices_for`); a batch windowed as
-    LeRobot's default would, (B, n_obs_steps + ..., 1), gives its current frame."""
+    loads it unwindowed, (B,) or (B, 1) (see `PlannerConfig.delta_indices_for`); a batch windowed
+    as LeRobot's own windows would, (B, T) or (B, T, 1) with T > 1, gives its current frame."""
     value = batch[key]
-    if value.ndim == 3:
+    if value.ndim >= 2 and value.shape[1] > 1:
         value = value[:, n_obs_steps - 1]
     return value.reshape(-1).float()
 
