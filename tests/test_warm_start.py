@@ -216,13 +216,43 @@ def test_plan_record_says_which_plans_were_warm_started(policy_type, monkeypatch
 def test_a_warm_start_into_a_batch_of_another_size_asks_for_reset():
     policy = _policy("diffuser", warm_start=True)
     policy.predict_action_chunk({OBS_STATE: torch.zeros(2, 2), ENV_STATE: torch.zeros(2, 4)})
+    policy.last_plan.executed_steps = 4  # as after select_action ran the chunk
     with pytest.raises(ValueError, match=r"its 2 environments, but this batch has 1; call policy.reset\(\)"):
         policy.predict_action_chunk({OBS_STATE: torch.zeros(1, 2), ENV_STATE: torch.zeros(1, 4)})
 
 
-def test_warm_start_is_off_by_default():
+def _replans(policy, steps: int = 9) -> list[bool]:
+    """Whether each plan of `steps` control steps was warm-started (TINY: a plan every 4 steps)."""
+    observation = {OBS_STATE: torch.zeros(1, 2), ENV_STATE: torch.zeros(1, 4)}
+    flags = []
+    for _ in range(steps):
+        before = policy.last_plan
+        policy.select_action(dict(observation))
+        if policy.last_plan is not before:
+            flags.append(policy.last_plan.warm_started)
+    return flags
+
+
+def test_diffuser_warm_starts_by_default_where_its_schedule_allows():
+    policy = _policy("diffuser")
+    assert policy.config.warm_start is None and policy.config.warm_start_enabled
+    assert _replans(policy) == [False, True, True]  # the first plan after reset() is cold
+    two_steps = _policy("diffuser", num_inference_steps=2)  # trailing: t = 99, 49, none below 39
+    assert not two_steps.config.warm_start_enabled and _replans(two_steps) == [False, False, False]
+
+
+def test_a_chunk_no_step_of_which_ran_is_not_continued():
+    """predict_action_chunk alone (no select_action) plans cold each time: nothing says how far the
+    caller got along the previous chunk."""
     policy = _policy("diffuser")
     observation = {OBS_STATE: torch.zeros(1, 2), ENV_STATE: torch.zeros(1, 4)}
-    for _ in range(8):
-        policy.select_action(dict(observation))
-    assert not policy.config.warm_start and not policy.last_plan.warm_started
+    torch.manual_seed(0)
+    first = policy.predict_action_chunk(observation)
+    torch.manual_seed(0)
+    assert torch.equal(policy.predict_action_chunk(observation), first) and not policy.last_plan.warm_started
+
+
+def test_decision_diffuser_is_cold_by_default():
+    policy = _policy("decision_diffuser")
+    assert policy.config.warm_start is False and not policy.config.warm_start_enabled
+    assert _replans(policy) == [False, False, False]

@@ -63,8 +63,8 @@ class PlannerConfig(DiffusionConfig):
     ddim_eta: float = 0.0
     # Scale of the initial and injected noise; < 1 samples closer to the modes.
     sampling_temperature: float = 1.0
-    # Replan from the previous plan shifted by the executed steps, re-noised to warm_start_timestep, with only the reverse steps from there (default false).
-    warm_start: bool = False
+    # Replan from the previous plan shifted by the executed steps, re-noised to warm_start_timestep, with only the reverse steps from there; None = wherever the schedule allows it (default false).
+    warm_start: bool | None = False
     # Training timestep a warm start re-noises to; it runs the schedule's steps at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10 steps over 100).
     warm_start_timestep: int = 39
     # Plans drawn per planning step in one batch (the observation is encoded once); ranked or filtered before one runs (default 1; diffuser: None = 16 with a value head, else 1).
@@ -118,27 +118,36 @@ class PlannerConfig(DiffusionConfig):
                 f"{self.timestep_spacing!r}. 'trailing' (the default) starts sampling from pure noise."
             )
         if self.warm_start:
-            self._validate_warm_start()
+            problem = self._warm_start_problem()
+            if problem:
+                raise ValueError(problem)
 
-    def _validate_warm_start(self) -> None:
-        """A warm start must re-noise below the schedule's first step (at or above it is a cold start)
-        and at or above its last (below it no step would denoise)."""
+    @property
+    def warm_start_enabled(self) -> bool:
+        """`warm_start`, with None resolved: on wherever this schedule can warm-start."""
+        return self.warm_start if self.warm_start is not None else self._warm_start_problem() is None
+
+    def _warm_start_problem(self) -> str | None:
+        """Why this schedule cannot warm-start, or None. A warm start must re-noise below the
+        schedule's first step (at or above it is a cold start) and at or above its last (below it
+        no step would denoise)."""
         from lerobot_diffuser.policies.common.sampler import make_noise_scheduler
 
         scheduler = make_noise_scheduler(self)
         scheduler.set_timesteps(self.num_inference_steps or self.num_train_timesteps)
         steps = scheduler.timesteps.tolist()
         if len(steps) < 2:
-            raise ValueError(
+            return (
                 f"--policy.warm_start=true runs fewer reverse steps than a cold plan, which has {len(steps)} "
                 "(--policy.num_inference_steps); raise it to at least 2 or pass --policy.warm_start=false."
             )
         if not steps[-1] <= self.warm_start_timestep < steps[0]:
-            raise ValueError(
+            return (
                 f"--policy.warm_start_timestep={self.warm_start_timestep} must be in [{steps[-1]}, {steps[0]}), "
                 f"inside this schedule's reverse steps {steps}: at or above {steps[0]} is a cold start, below "
                 f"{steps[-1]} leaves no step to denoise. Pass e.g. --policy.warm_start_timestep={steps[len(steps) // 2]}."
             )
+        return None
 
     def validate_features(self) -> None:
         # Return labels (returns-to-go, episode return) are conditions wherever a dataset has them,

@@ -113,8 +113,10 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def _warm_start_init(self, batch_size: int) -> Tensor | None:
         """The previous chosen plan advanced by the steps executed since, its last step held to fill
-        the horizon; None for a cold start (warm_start off, or the first plan since reset())."""
-        if not self.config.warm_start or self.last_plan is None:
+        the horizon; None for a cold start: warm_start off, the first plan since reset(), or a plan
+        none of whose actions ran through select_action (a caller of predict_action_chunk alone,
+        e.g. LeRobot's async inference, executes chunks on its own clock, which this cannot shift by)."""
+        if not self.config.warm_start_enabled or self.last_plan is None or self.last_plan.executed_steps == 0:
             return None
         previous = self._chosen_trajectory
         if previous.shape[0] != batch_size:

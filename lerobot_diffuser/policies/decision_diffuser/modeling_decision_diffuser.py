@@ -91,13 +91,20 @@ class DecisionDiffuserModel(nn.Module):
         mask, values = self._inpainting(planned_states(batch, config)[:, -1])
         target = torch.full((batch_size,), config.target_return, dtype=global_cond.dtype, device=global_cond.device)
 
+        # The U-Net's conditioning, with and without the return, computed once per plan rather than
+        # at every denoising step; each row of a step picks one by its classifier-free drop flag.
+        keep = torch.zeros(batch_size, dtype=torch.bool, device=target.device)
+        with_return = torch.cat([global_cond, self.return_condition(target, keep)], dim=-1)
+        without_return = torch.cat([global_cond, self.return_condition(target, ~keep)], dim=-1)
+
         def denoise_fn(x_t, t, condition, drop_condition):
-            return self._denoise(x_t, t, condition["observation"], condition["return_to_go"], drop_condition)
+            unet_cond = torch.where(drop_condition[:, None], condition["without_return"], condition["with_return"])
+            return self.unet(x_t, t, global_cond=unet_cond)
 
         states = sample(
             denoise_fn,
             self.noise_scheduler,
-            {"observation": global_cond, "return_to_go": target},
+            {"with_return": with_return, "without_return": without_return},
             (config.horizon, self.state_dim),
             batch_size=batch_size,
             num_inference_steps=config.num_inference_steps or config.num_train_timesteps,

@@ -55,7 +55,12 @@ class DiffuserConfig(PlannerConfig):
             (its last step repeated to fill the horizon), re-noised to warm_start_timestep, and run
             only the schedule's reverse steps from there; each candidate gets its own noise, the
             inpainting and guidance still apply, and the plan record's `warm_started` marks these
-            plans. The first plan after reset() is cold (default False).
+            plans. The first plan after reset() is cold. Default None: on wherever the schedule
+            leaves reverse steps below warm_start_timestep (the default 10 DDIM steps do), off
+            otherwise (e.g. 2 steps). Measured on ObstacleReach's validation panel (1000-step
+            checkpoint): 16 ranked candidates warm-started 76% success / 16% collisions against 78% /
+            16% cold, one candidate 64% / 36% against 66% / 36%, at about a third of the planning
+            time (README, Results).
         warm_start_timestep: the training timestep a warm start re-noises to; the reverse steps are
             the schedule's at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10
             steps over 100; Ajay et al. warm-start with 20 of 100).
@@ -131,6 +136,8 @@ class DiffuserConfig(PlannerConfig):
 
     # Plans drawn per planning step in one batch, ranked by the value head; None = 16 when the value head is trained, else 1 (default None).
     num_candidates: int | None = None
+    # Replan from the previous plan, re-noised to warm_start_timestep; None = wherever the schedule allows it (default None: on at 10 DDIM steps).
+    warm_start: bool | None = None
 
     # Observation key holding a goal for the last planned state (e.g. a target position); None = no goal.
     goal_feature: str | None = None
