@@ -1,5 +1,6 @@
 """Data loading per training sample: the planners against Diffusion Policy, before and after the
-per-feature windows that fix LeRobot issue 2794 for them.
+per-feature windows that fix LeRobot issue 2794 for them, and with LeRobot's windowed query or the
+one-column views of `lerobot_diffuser.data.column_views`.
 
 LeRobot gives every `observation.*` key the same delta indices, so with LeRobot's own windows a
 planner (history + horizon) loaded horizon + n_obs_steps - 1 camera frames per sample where
@@ -23,8 +24,10 @@ from pathlib import Path
 import torch
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
+from lerobot.datasets.dataset_reader import DatasetReader
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 
+from lerobot_diffuser.data import column_views
 from lerobot_diffuser.policies.common import delta_timestamps
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
     DecisionDiffuserConfig,
@@ -60,17 +63,23 @@ def main():
             if with_images:
                 diffusion.input_features = {"observation.image": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 96, 96))}
             lerobot_windows = delta_timestamps._lerobot_resolve_delta_timestamps
-            variants = {
-                "diffusion_policy": lerobot_windows(diffusion, meta),
-                "planner, LeRobot's windows (issue 2794)": lerobot_windows(planner, meta),
-                "planner, per-feature windows": delta_timestamps.resolve_delta_timestamps(planner, meta),
+            planner_windows = delta_timestamps.resolve_delta_timestamps(planner, meta)
+            variants = {  # name: (delta timestamps, LeRobot's own windowed query)
+                "diffusion_policy, as shipped": (lerobot_windows(diffusion, meta), True),
+                "planner, as shipped (issue 2794)": (lerobot_windows(planner, meta), True),
+                "planner, per-feature windows": (planner_windows, True),
+                "diffusion_policy, one-column queries": (lerobot_windows(diffusion, meta), False),
+                "planner, per-feature windows + one-column queries": (planner_windows, False),
             }
-            for name, deltas in variants.items():
+            for name, (deltas, shipped_query) in variants.items():
+                query = column_views._lerobot_query_hf_dataset if shipped_query else column_views._query_hf_dataset
+                DatasetReader._query_hf_dataset = query
                 dataset = LeRobotDataset(REPO_ID, root=root, delta_timestamps=deltas)
                 frames = {key: len(value) for key, value in deltas.items()}
                 rows.append((with_images, name, samples_per_s(dataset, args.samples), frames))
+            DatasetReader._query_hf_dataset = column_views._query_hf_dataset
     for with_images, name, rate, frames in rows:
-        print(f"{'camera' if with_images else 'state-only':10s} {name:42s} {rate:7.1f} samples/s  frames per key {frames}")
+        print(f"{'camera' if with_images else 'state-only':10s} {name:50s} {rate:7.1f} samples/s  frames per key {frames}")
     print(f"machine: {platform.processor() or platform.machine()}, one process, torch {torch.__version__}")
 
 

@@ -4,13 +4,14 @@ the planners next to LeRobot's Diffusion Policy on the same dataset, one run aft
 Each row is a real `lerobot-train` run of `--steps` steps; the numbers are the `updt_s` and `data_s`
 LeRobot logs over the last `--steps / 2` steps (the first half is warm-up). Diffusion Policy trains
 on the unlabelled dataset (it has no use for return labels), the planners on the labelled one.
-`--lerobot_windows` adds each planner once more with LeRobot's own delta timestamps (every
-`observation.*` key over the whole window: LeRobot issue 2794), i.e. without
-`lerobot_diffuser.policies.common.delta_timestamps`.
+Importing `lerobot_diffuser` changes two things in LeRobot's data path: per-feature windows for the
+planners (`policies/common/delta_timestamps.py`, LeRobot issue 2794) and one-column windowed
+queries for every policy (`data/column_views.py`). Rows marked "as shipped" undo both in that
+run: Diffusion Policy always, the planners with `--as_shipped`.
 
     python benchmarks/bench_training.py --unlabelled_root=outputs/data/obstacle_reach_state_25k \
         --labelled_root=outputs/data/obstacle_reach_state_25k_rtg [--steps 40] [--num_workers 0] \
-        [--lerobot_windows] [--json out.json]
+        [--as_shipped] [--rounds 2] [--json out.json]
 """
 
 import argparse
@@ -23,13 +24,15 @@ import sys
 import tempfile
 from pathlib import Path
 
-# Runs lerobot-train in this interpreter; with --lerobot_windows, LeRobot's own delta timestamps.
+# Runs lerobot-train in this interpreter; "as shipped": without the plugin's two data-path changes.
 TRAIN = """
 import sys
 import lerobot_diffuser
 from lerobot.datasets import factory
-if {lerobot_windows}:
+from lerobot.datasets.dataset_reader import DatasetReader
+if {as_shipped}:
     factory.resolve_delta_timestamps = factory.resolve_delta_timestamps.__wrapped__
+    DatasetReader._query_hf_dataset = DatasetReader._query_hf_dataset.__wrapped__
 from lerobot.scripts.lerobot_train import main
 sys.argv = ["lerobot-train"] + sys.argv[1:]
 main()
@@ -38,13 +41,14 @@ main()
 LOG_LINE = re.compile(r"step:(\S+) .*updt_s:([\d.]+) data_s:([\d.]+)")
 
 
-def train(policy_type: str, root: str, args, lerobot_windows: bool, output_dir: Path) -> dict:
+def train(policy_type: str, root: str, args, as_shipped: bool, output_dir: Path) -> dict:
     repo_id = f"local/{Path(root).name}"
     command = [
-        sys.executable, "-c", TRAIN.format(lerobot_windows=lerobot_windows),
+        sys.executable, "-c", TRAIN.format(as_shipped=as_shipped),
         f"--policy.type={policy_type}", "--policy.device=cpu", "--policy.push_to_hub=false",
         "--policy.horizon=16", "--policy.n_obs_steps=2", "--policy.n_action_steps=8",
-        "--policy.down_dims=[64,128,256]", f"--dataset.repo_id={repo_id}", f"--dataset.root={root}",
+        "--policy.down_dims=[64,128,256]", "--policy.pretrained_backbone_weights=null",
+        f"--dataset.repo_id={repo_id}", f"--dataset.root={root}",
         f"--batch_size={args.batch_size}", f"--steps={args.steps}", f"--log_freq={args.steps // 2}",
         f"--num_workers={args.num_workers}", f"--save_freq={10 * args.steps}", "--save_checkpoint=false",
         "--wandb.enable=false", f"--output_dir={output_dir}", "--seed=0",
@@ -68,27 +72,37 @@ def main():
     parser.add_argument("--steps", type=int, default=40)
     parser.add_argument("--batch_size", type=int, default=64)
     parser.add_argument("--num_workers", type=int, default=0)
-    parser.add_argument("--lerobot_windows", action="store_true")
+    parser.add_argument("--as_shipped", action="store_true")
+    parser.add_argument("--rounds", type=int, default=2)
     parser.add_argument("--json", default=None)
     args = parser.parse_args()
 
-    runs = [("diffusion", args.unlabelled_root, False), ("diffuser", args.labelled_root, False),
-            ("decision_diffuser", args.labelled_root, False)]
-    if args.lerobot_windows:
+    runs = [("diffusion", args.unlabelled_root, True), ("diffusion", args.unlabelled_root, False),
+            ("diffuser", args.labelled_root, False), ("decision_diffuser", args.labelled_root, False)]
+    if args.as_shipped:
         runs += [("diffuser", args.labelled_root, True), ("decision_diffuser", args.labelled_root, True)]
-    rows = []
+    # Every run `--rounds` times, in forward then reverse order, each row the fastest of its rounds
+    # (the least disturbed): load that comes and goes on a shared machine then hits every row alike.
+    order = [run for r in range(args.rounds) for run in (runs if r % 2 == 0 else runs[::-1])]
+    measured = {run: [] for run in runs}
     with tempfile.TemporaryDirectory() as tmp:
-        for i, (policy_type, root, lerobot_windows) in enumerate(runs):
-            row = {"policy": policy_type, "lerobot_windows": lerobot_windows,
-                   **train(policy_type, root, args, lerobot_windows, Path(tmp) / str(i))}
-            rows.append(row)
-            print(f"{policy_type}{' (LeRobot windows)' if lerobot_windows else ''}: {row}", flush=True)
-    baseline = rows[0]["samples_per_s"]
+        for i, run in enumerate(order):
+            policy_type, root, as_shipped = run
+            measured[run].append(train(policy_type, root, args, as_shipped, Path(tmp) / str(i)))
+            print(f"{policy_type}{' (as shipped)' if as_shipped else ''}: {measured[run][-1]}", flush=True)
+    rows = []
+    for (policy_type, _, as_shipped), results in measured.items():
+        best = max(results, key=lambda r: r["samples_per_s"])
+        rows.append({"policy": policy_type, "as_shipped": as_shipped, **best,
+                     "rounds_samples_per_s": [r["samples_per_s"] for r in results]})
+    shipped, plugin = rows[0]["samples_per_s"], rows[1]["samples_per_s"]
     for row in rows:
-        row["vs_diffusion_policy"] = row["samples_per_s"] / baseline
-        name = row["policy"] + (" (LeRobot's windows)" if row["lerobot_windows"] else "")
-        print(f"{name:40s} update {row['update_s']:.3f} s  data {row['data_s']:.3f} s  "
-              f"{row['samples_per_s']:6.1f} samples/s  x{row['vs_diffusion_policy']:.2f}", flush=True)
+        row["vs_diffusion_policy_as_shipped"] = row["samples_per_s"] / shipped
+        row["vs_diffusion_policy_same_data_path"] = row["samples_per_s"] / (shipped if row["as_shipped"] else plugin)
+        name = row["policy"] + (" (as shipped)" if row["as_shipped"] else "")
+        print(f"{name:34s} update {row['update_s']:.3f} s  data {row['data_s']:.3f} s  "
+              f"{row['samples_per_s']:6.1f} samples/s  x{row['vs_diffusion_policy_same_data_path']:.2f} vs DP "
+              f"on the same data path, x{row['vs_diffusion_policy_as_shipped']:.2f} vs DP as shipped", flush=True)
     machine = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores"
     print(f"machine: {machine}; batch {args.batch_size}, num_workers {args.num_workers}, {args.steps} steps")
     if args.json:

@@ -16,9 +16,13 @@ import lerobot_diffuser  # noqa: F401  (installs the per-feature windows, as LeR
 H, O = 8, 2  # policy_helpers.TINY: horizon 8, n_obs_steps 2
 
 
-def train_sample(root, policy_config) -> dict:
+def train_sample_at(root, policy_config, index: int) -> dict:
     cfg = TrainPipelineConfig(dataset=DatasetConfig(repo_id=REPO_ID, root=str(root)), policy=policy_config)
-    return factory.make_dataset(cfg)[5]
+    return factory.make_dataset(cfg)[index]
+
+
+def train_sample(root, policy_config) -> dict:
+    return train_sample_at(root, policy_config, 5)
 
 
 @pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
@@ -64,3 +68,24 @@ def test_the_losses_read_a_windowed_and_an_unwindowed_label_alike(pusht_image_da
         torch.manual_seed(0)
         loss_windowed, _ = policy.forward(windowed)
         torch.testing.assert_close(loss, loss_windowed)
+
+
+@pytest.mark.parametrize("dataset", ["pusht_image_dataset", "pusht_state_dataset"])
+def test_one_column_queries_give_lerobots_own_samples(dataset, request, monkeypatch):
+    """data/column_views.py reads a window one column at a time; the samples are LeRobot's, bit for bit."""
+    from lerobot.datasets.dataset_reader import DatasetReader
+
+    from lerobot_diffuser.data import column_views
+
+    root = request.getfixturevalue(dataset)
+    assert DatasetReader._query_hf_dataset is column_views._query_hf_dataset
+    fast = [train_sample_at(root, make_config("decision_diffuser"), i) for i in (0, 5, 23, 40)]
+    monkeypatch.setattr(DatasetReader, "_query_hf_dataset", column_views._lerobot_query_hf_dataset)
+    shipped = [train_sample_at(root, make_config("decision_diffuser"), i) for i in (0, 5, 23, 40)]
+    for a, b in zip(fast, shipped):
+        assert a.keys() == b.keys()
+        for key in a:
+            if isinstance(a[key], torch.Tensor):
+                assert torch.equal(a[key], b[key]), key
+            else:
+                assert a[key] == b[key], key
