@@ -39,15 +39,19 @@ ALL_FILTERS = (
 
 
 def rows(args) -> dict[str, tuple[str, str]]:
+    """Each planner at its defaults (the flags spell out what a checkpoint trained before them saved)."""
     return {
         "diffusion_policy": (args.diffusion, ""),
-        "diffuser, 1 candidate": (args.diffuser, "--num_candidates=1"),
-        "diffuser, 16 ranked + all filters (default)": (args.diffuser, f"--num_candidates=16 {ALL_FILTERS}"),
-        "diffuser, 16 ranked + all filters, warm start": (args.diffuser, f"--num_candidates=16 --warm_start=true {ALL_FILTERS}"),
-        "decision_diffuser, 1 candidate (default)": (args.decision_diffuser, ""),
-        "decision_diffuser, 16 + all filters": (args.decision_diffuser, f"--num_candidates=16 {ALL_FILTERS}"),
-        "decision_diffuser, 16 + all filters, warm start": (
-            args.decision_diffuser, f"--num_candidates=16 --warm_start=true {ALL_FILTERS}"),
+        "diffuser, 1 candidate, cold": (args.diffuser, "--num_candidates=1 --warm_start=false"),
+        "diffuser, 16 ranked + all filters, cold": (args.diffuser, f"--num_candidates=16 --warm_start=false {ALL_FILTERS}"),
+        "diffuser, 16 ranked + all filters, warm start (default)": (
+            args.diffuser, f"--num_candidates=16 --warm_start=true {ALL_FILTERS}"),
+        "decision_diffuser, 20 steps (former default)": (args.decision_diffuser, "--num_inference_steps=20"),
+        "decision_diffuser, 5 steps (default)": (args.decision_diffuser, "--num_inference_steps=5"),
+        "decision_diffuser, 5 steps, 16 + all filters": (
+            args.decision_diffuser, f"--num_inference_steps=5 --num_candidates=16 {ALL_FILTERS}"),
+        "decision_diffuser, 5 steps, 16 + all filters, warm start": (
+            args.decision_diffuser, f"--num_inference_steps=5 --num_candidates=16 --warm_start=true {ALL_FILTERS}"),
     }
 
 

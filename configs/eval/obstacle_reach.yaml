@@ -11,9 +11,9 @@ env:
   obs_type: state
 policies:
   diffusion: outputs/train/obstacle_reach_diffusion
-  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
-  diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16
-  diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=16
+  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1 --warm_start=false
+  diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16 --warm_start=false
+  diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=16 --warm_start=false
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
   decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=4 --feasibility.collision=true
   mpc: builtin

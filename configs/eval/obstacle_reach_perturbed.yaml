@@ -8,7 +8,7 @@ env:
   obs_type: state
 policies:
   diffusion: outputs/train/obstacle_reach_diffusion
-  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1
+  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1 --warm_start=false
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
   mpc: builtin
 seeds: test

@@ -6,8 +6,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  diffuser_ddim10: outputs/train/obstacle_reach_diffuser --num_candidates=1
-  diffuser_ddpm100: outputs/train/obstacle_reach_diffuser --noise_scheduler_type=DDPM --num_inference_steps=100 --num_candidates=1
+  diffuser_ddim10: outputs/train/obstacle_reach_diffuser --num_candidates=1 --warm_start=false
+  diffuser_ddpm100: outputs/train/obstacle_reach_diffuser --noise_scheduler_type=DDPM --num_inference_steps=100 --num_candidates=1 --warm_start=false
 seeds: test
 perturbations:
   - none

@@ -7,11 +7,11 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  diffuser: outputs/train/obstacle_reach_diffuser
-  diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16
-  diffuser_guided_0.1: outputs/train/obstacle_reach_diffuser --guide_scale=0.1
-  diffuser_guided_0.1_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=16
-  diffuser_warm_start: outputs/train/obstacle_reach_diffuser --warm_start=true
+  diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1 --warm_start=false
+  diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16 --warm_start=false
+  diffuser_guided_0.1: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=1 --warm_start=false
+  diffuser_guided_0.1_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=0.1 --num_candidates=16 --warm_start=false
+  diffuser_warm_start: outputs/train/obstacle_reach_diffuser --warm_start=true --num_candidates=1
 seeds: validation
 perturbations:
   - none

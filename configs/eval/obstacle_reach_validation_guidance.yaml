@@ -7,8 +7,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  diffuser_guided_1: outputs/train/obstacle_reach_diffuser --guide_scale=1.0
-  diffuser_guided_10: outputs/train/obstacle_reach_diffuser --guide_scale=10.0
+  diffuser_guided_1: outputs/train/obstacle_reach_diffuser --guide_scale=1.0 --num_candidates=1 --warm_start=false
+  diffuser_guided_10: outputs/train/obstacle_reach_diffuser --guide_scale=10.0 --num_candidates=1 --warm_start=false
 seeds: validation
 perturbations:
   - none

@@ -9,11 +9,11 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  diffuser_ddim2: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=2
-  diffuser_ddim4: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=4
-  diffuser_ddim10: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=10
-  diffuser_ddim20: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=20
-  diffuser_ddpm100: outputs/train/obstacle_reach_diffuser --num_candidates=1 --noise_scheduler_type=DDPM --num_inference_steps=100
+  diffuser_ddim2: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=2 --warm_start=false
+  diffuser_ddim4: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=4 --warm_start=false
+  diffuser_ddim10: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=10 --warm_start=false
+  diffuser_ddim20: outputs/train/obstacle_reach_diffuser --num_candidates=1 --num_inference_steps=20 --warm_start=false
+  diffuser_ddpm100: outputs/train/obstacle_reach_diffuser --num_candidates=1 --noise_scheduler_type=DDPM --num_inference_steps=100 --warm_start=false
 seeds: validation
 perturbations:
   - none

@@ -40,15 +40,15 @@ class DecisionDiffuserConfig(PlannerConfig):
         guidance_weight: classifier-free guidance weight w, out = out_u + w (out_c - out_u) on the U-Net's
             output (noise or clean states) (default 1.2).
         sampling_temperature: scales the initial and injected noise (paper: 0.5).
-        ddim_eta / num_inference_steps: DD's own defaults 1.0 and 20 (Diffuser's: 0 and 10). The
+        ddim_eta / num_inference_steps: DD's own defaults 1.0 and 5 (Diffuser's: 0 and 10). The
             paper's low temperature scales DDPM's noise at every step; with eta = 0 DDIM injects
             none, so 0.5 scaled only the initial noise, which on a two-mode problem with the exact
             denoiser *doubled* the samples left between the modes (0.031 -> 0.059 at 10 steps)
-            instead of concentrating them. eta = 1 injects DDPM's posterior noise at every step;
-            with 20 (of 100) steps, 0.5 then concentrates samples on the modes (mean distance to
-            the mode 0.058 -> 0.043, none left between them); at 10 steps it does not yet. Twice
-            the planning time of 10 steps; `--policy.ddim_eta=0 --policy.num_inference_steps=10
-            --policy.sampling_temperature=1.0` is the fast setting without low temperature.
+            instead of concentrating them; eta = 1 injects DDPM's posterior noise at every step, which
+            the temperature scales. Steps: on ObstacleReach's validation panel (4000-step checkpoint,
+            50 seeds) 5, 10 and 20 steps gave 68% / 26%, 70% / 28% and 66% / 28% success / collisions,
+            and the plans' roughness offline was the same from 4 to 20 steps (README, Results). Every
+            step runs the U-Net on two rows (guidance), so 5 steps cost about Diffusion Policy's 10.
         return_spec / return_discount / return_normalisation: recorded from the labelled dataset's
             `meta/returns.json` at training time, so that a checkpoint says what `target_return` means.
 
@@ -104,8 +104,8 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     # DDIM stochasticity; 1 = DDPM's noise at every step, which sampling_temperature scales as the paper's sampler does (default 1.0).
     ddim_eta: float = 1.0
-    # Reverse steps at planning time; 20 of 100 lets the low temperature concentrate plans (default 20).
-    num_inference_steps: int | None = 20
+    # Reverse steps at planning time; 5 matched 10 and 20 in the closed loop at half to a quarter of the time (default 5).
+    num_inference_steps: int | None = 5
 
     def __post_init__(self):
         super().__post_init__()
