@@ -18,7 +18,11 @@ measures both with and without it.
 """
 
 import torch
-from lerobot.datasets.dataset_reader import DatasetReader
+
+try:
+    from lerobot.datasets.dataset_reader import DatasetReader
+except ImportError:  # another LeRobot layout: install() leaves LeRobot's own reader alone
+    DatasetReader = None
 
 _CACHE = "_lerobot_diffuser_column_views"
 
@@ -48,10 +52,12 @@ def _query_hf_dataset(self, query_indices: dict[str, list[int]]) -> dict:
         return _lerobot_query_hf_dataset(self, query_indices)
 
 
-_lerobot_query_hf_dataset = getattr(DatasetReader._query_hf_dataset, "__wrapped__", DatasetReader._query_hf_dataset)
+_lerobot_query_hf_dataset = getattr(DatasetReader, "_query_hf_dataset", None)
+_lerobot_query_hf_dataset = getattr(_lerobot_query_hf_dataset, "__wrapped__", _lerobot_query_hf_dataset)
 _query_hf_dataset.__wrapped__ = _lerobot_query_hf_dataset
 
 
 def install() -> None:
-    """Idempotent; run on import of `lerobot_diffuser`."""
-    DatasetReader._query_hf_dataset = _query_hf_dataset
+    """Idempotent; run on import of `lerobot_diffuser`. A LeRobot without this reader method keeps its own path."""
+    if _lerobot_query_hf_dataset is not None:
+        DatasetReader._query_hf_dataset = _query_hf_dataset
