@@ -12,7 +12,7 @@ from other processes hits every row alike. Observations are the first frames of 
 and acceleration limits, a workspace box and the MuJoCo collision check against the obstacle.
 
     python benchmarks/bench_candidates.py [--repeats 20] [--threads 2] [--json out.json]
-        [--diffusion outputs/train/obstacle_reach_diffusion] [--diffuser ...] [--decision_diffuser ...]
+        [--diffusion outputs/train/obstacle_reach_diffusion_4000] [--diffuser ...] [--decision_diffuser ...]
 """
 
 import argparse
@@ -57,9 +57,9 @@ def rows(args) -> dict[str, tuple[str, str]]:
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--diffusion", default="outputs/train/obstacle_reach_diffusion")
-    parser.add_argument("--diffuser", default="outputs/train/obstacle_reach_diffuser")
-    parser.add_argument("--decision_diffuser", default="outputs/train/obstacle_reach_decision_diffuser")
+    parser.add_argument("--diffusion", default="outputs/train/obstacle_reach_diffusion_4000")
+    parser.add_argument("--diffuser", default="outputs/train/obstacle_reach_diffuser_4000")
+    parser.add_argument("--decision_diffuser", default="outputs/train/obstacle_reach_decision_diffuser_4000")
     parser.add_argument("--extra", nargs="*", default=[], help="more rows as NAME=PATH FLAGS...")
     parser.add_argument("--repeats", type=int, default=20)
     parser.add_argument("--threads", type=int, default=2)

@@ -1,9 +1,10 @@
 """Planning latency and training throughput of both planners next to LeRobot's Diffusion Policy.
 
 Same run, same process, same thread count, so the ratios hold on a shared noisy machine.
-Setting (issue 2): one 84x84 camera, 9-d state, 7-d action, horizon 16, n_obs_steps 2, DDIM with
-10 inference steps (Decision Diffuser: its own default, 20 with eta = 1, for its low temperature),
-no pretrained backbone; compared at matched `down_dims`.
+Setting (issue 2): one 84x84 camera, 9-d state, 7-d action, horizon 16, n_obs_steps 2, each at its
+default sampler (DDIM 10 steps; Decision Diffuser 5 with eta = 1 and two U-Net rows a step for
+guidance), no pretrained backbone, cold plans (a single call has no previous plan); compared at
+matched `down_dims`.
 
     python benchmarks/bench_planning.py [--repeats 30] [--threads 2] [--json out.json]
 """
@@ -101,13 +102,13 @@ def interleaved_latencies_ms(calls: dict, repeats: int) -> dict[str, tuple[float
 def training_samples_per_s(policy, batch_size: int = 32, steps: int = 5) -> float:
     policy.train()
     steps_t = HORIZON + N_OBS - 1
-    batch = {
+    batch = {  # what lerobot-train loads for a planner: the camera's history, the labels' current frame
         OBS_STATE: torch.randn(batch_size, steps_t, STATE_DIM),
-        CAMERA: torch.rand(batch_size, steps_t, 3, 84, 84),
+        CAMERA: torch.rand(batch_size, N_OBS, 3, 84, 84),
         ACTION: torch.randn(batch_size, HORIZON, ACTION_DIM),
         "action_is_pad": torch.zeros(batch_size, HORIZON, dtype=torch.bool),
-        RETURN_KEY: torch.rand(batch_size, steps_t),
-        EPISODE_RETURN_KEY: torch.rand(batch_size, steps_t),
+        RETURN_KEY: torch.rand(batch_size),
+        EPISODE_RETURN_KEY: torch.rand(batch_size),
     }
     if isinstance(policy, DiffusionPolicy):  # Diffusion Policy loads n_obs_steps frames, not the whole window
         batch = {
@@ -143,8 +144,8 @@ def main():
     variants = [
         ("diffusion_policy", "diffusion", {}),
         ("diffuser", "diffuser", {}),
-        ("diffuser+value_guidance", "diffuser", {"train_value": True, "guide_scale": 0.1}),
-        ("decision_diffuser (CFG w=1.2, 20 st)", "decision_diffuser", {}),
+        ("diffuser+value_guidance", "diffuser", {"train_value": True, "guide_scale": 0.1, "num_candidates": 1}),
+        ("decision_diffuser (CFG w=1.2, 5 steps)", "decision_diffuser", {}),
     ]
     for down_dims in [(64, 128, 256), (128, 256, 512)]:
         policies = {label: make(kind, down_dims, **overrides) for label, kind, overrides in variants}
