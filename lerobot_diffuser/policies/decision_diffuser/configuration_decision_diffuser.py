@@ -45,7 +45,8 @@ class DecisionDiffuserConfig(PlannerConfig):
             none, so 0.5 scaled only the initial noise, which on a two-mode problem with the exact
             denoiser *doubled* the samples left between the modes (0.031 -> 0.059 at 10 steps)
             instead of concentrating them; eta = 1 injects DDPM's posterior noise at every step, which
-            the temperature scales. Steps: on ObstacleReach's validation panel (4000-step checkpoint,
+            the temperature scales: at 20 steps that concentrates the samples on the modes (mean
+            distance to the mode 0.058 -> 0.043); at 5 it does not (0.12 -> 0.20). Steps: on ObstacleReach's validation panel (4000-step checkpoint,
             50 seeds) 5, 10 and 20 steps gave 68% / 26%, 70% / 28% and 66% / 28% success / collisions,
             and the plans' roughness offline was the same from 4 to 20 steps (README, Results). Every
             step runs the U-Net on two rows (guidance), so 5 steps cost about Diffusion Policy's 10.
