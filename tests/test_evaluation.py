@@ -173,4 +173,4 @@ def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint
 
     bad = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",
                           "--seeds=[5]", f"--output_dir={tmp_path / 'bad'}"], capture_output=True, text=True)
-    assert bad.returncode == 2 and "x: the flags ['--warp_drive=1'] do not fit" in bad.stderr.strip().splitlines()[-1]
+    assert bad.returncode == 2 and "x: --warp_drive is not a field of the checkpoint's DiffuserConfig" in bad.stderr.strip().splitlines()[-1]

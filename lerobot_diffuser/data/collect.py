@@ -18,6 +18,7 @@ import json
 import logging
 import shlex
 import shutil
+import sys
 import time
 from dataclasses import dataclass, field
 from importlib.metadata import version
@@ -37,10 +38,12 @@ from lerobot.utils.constants import (
 )
 from tqdm import tqdm
 
-from lerobot_diffuser.cli import UserInputError, exit_on_user_error
+from lerobot_diffuser.cli import UserInputError, check_config_file, exit_on_user_error, interrupt_on_sigterm
 from lerobot_diffuser.data.card import card_kwargs, write_card
 from lerobot_diffuser.data.check import check_dataset_files
+from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.experts import ExpertConfig, make_expert
+from lerobot_diffuser.data.provenance import COLLECTION_FILE, EPISODES_FILE
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 from lerobot_diffuser.envs.spec import (
     ACTION_NAMES,
@@ -49,8 +52,6 @@ from lerobot_diffuser.envs.spec import (
     TASK_DESCRIPTIONS,
 )
 
-COLLECTION_FILE = "meta/collection.json"
-EPISODES_FILE = "meta/collection_episodes.jsonl"
 COLLISION_MEANING = {"ObstacleReach": "robot-obstacle contact", "Lift": "robot-table contact"}
 # Flags that do not change what is collected; everything else must match to --resume.
 _RUN_ONLY_FLAGS = {"episodes", "overwrite", "resume", "push_to_hub", "private", "root", "image_writer_threads"}
@@ -106,6 +107,7 @@ class CollectConfig:
     image_writer_threads: int = 4
 
     def __post_init__(self):
+        check_finite(self)
         if not isinstance(self.env, RobosuiteEnvConfig):
             raise ValueError(
                 f"--env.type={self.env.type!r} has no scripted expert; lerobot-diffuser-collect supports "
@@ -365,7 +367,9 @@ def collect_cli(cfg: CollectConfig) -> LeRobotDataset:
 
 @exit_on_user_error
 def main():
+    interrupt_on_sigterm()
     # draccus's own parser: its --help lists every --env.* flag of the one env type we support.
+    check_config_file(sys.argv[1:])
     collect_cli(draccus.parse(CollectConfig))
 
 

@@ -35,6 +35,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from lerobot_diffuser.config_checks import check_finite
+
 OSC_UNIT = 0.05  # metres of OSC goal offset per unit of action (robosuite's default output_max)
 GRIPPER_OPEN, GRIPPER_CLOSED = -1.0, 1.0
 
@@ -74,6 +76,7 @@ class ExpertConfig:
         return {mode: p / total for mode, p in props.items() if p > 0}
 
     def __post_init__(self):
+        check_finite(self, "--expert.")
         if self.noise_std < 0:
             raise ValueError(f"--expert.noise_std={self.noise_std} must be >= 0 (action units; default 0.05).")
 

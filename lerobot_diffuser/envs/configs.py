@@ -16,6 +16,7 @@ from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.envs.configs import EnvConfig
 from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_IMAGES, OBS_STATE
 
+from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.envs.spec import (
     ACTION_NAMES,
     ENV_STATE_NAMES,
@@ -72,6 +73,7 @@ class RobosuiteEnvConfig(EnvConfig):
     features_map: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self):
+        check_finite(self, "--env.")
         for name, value, choices in (
             ("--env.task", self.task, TASKS),
             ("--env.obs_type", self.obs_type, OBS_TYPES),

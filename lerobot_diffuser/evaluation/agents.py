@@ -55,19 +55,76 @@ def split_row_source(name: str, source: str) -> tuple[str, list[str]]:
     return parts[0], flags
 
 
+def _check_override_names(name: str, config_class, overrides: list[str]) -> None:
+    """Name a row flag that is no field of the checkpoint's config, with the nearest one that is."""
+    import difflib
+    import typing
+
+    for flag in overrides:
+        parts = flag[2:].split("=", 1)[0].split(".")
+        cls = config_class
+        for depth, part in enumerate(parts):
+            fields = {f.name for f in dataclasses.fields(cls)} if dataclasses.is_dataclass(cls) else set()
+            if part not in fields:
+                prefix = ".".join(parts[:depth])
+                nearest = difflib.get_close_matches(part, sorted(fields), n=1, cutoff=0.5)
+                hint = f"did you mean --{prefix + '.' if prefix else ''}{nearest[0]}?" if nearest else (
+                    "use the checkpoint's own policy fields, e.g. --num_candidates=16.")
+                raise EvaluationError(
+                    f"--policies: {name}: --{'.'.join(parts[:depth + 1])} is not a field of the checkpoint's "
+                    f"{config_class.__name__}; {hint}"
+                )
+            cls = typing.get_type_hints(cls).get(part)
+
+
 def load_row_config(name: str, path: Path, overrides: list[str]):
     """The checkpoint's config with the row's flags applied (one error line for a bad flag)."""
+    import tempfile
+
+    import draccus
     from lerobot.configs.policies import PreTrainedConfig
 
+    from lerobot_diffuser.cli import user_message
+
+    config = PreTrainedConfig.from_pretrained(path)
     if not overrides:
-        return PreTrainedConfig.from_pretrained(path)
-    try:
-        return PreTrainedConfig.from_pretrained(path, cli_overrides=overrides)
-    except (Exception, SystemExit) as error:  # draccus reports a bad flag as SystemExit or a parsing error
-        raise EvaluationError(
-            f"--policies: {name}: the flags {overrides} do not fit the checkpoint's config ({error}); use the "
-            "checkpoint's own policy fields, e.g. --num_candidates=16."
-        ) from None
+        return config
+    config_class = type(config)
+    _check_override_names(name, config_class, overrides)
+    # What PreTrainedConfig.from_pretrained(path, cli_overrides=...) does (the saved config without
+    # its type tag, parsed for its class with the flags on top), but with draccus's exit_on_error
+    # off: LeRobot's call prints draccus's error and exits, so its message could not be ours alone.
+    saved = json.loads((path / "config.json").read_text())
+    saved.pop("type", None)
+    with tempfile.TemporaryDirectory() as folder:
+        config_file = Path(folder) / "config.json"
+        config_file.write_text(json.dumps(saved))
+        try:
+            with draccus.config_type("json"):
+                return draccus.parse(config_class, str(config_file), args=overrides, exit_on_error=False)
+        except Exception as error:  # noqa: BLE001  (draccus's parsing and decoding errors, a config's own check)
+            raise EvaluationError(f"--policies: {name}: the flags {overrides} do not fit the checkpoint's config: {user_message(error)}") from None
+
+
+def check_checkpoint_files(name: str, path: Path) -> None:
+    """Read every file of a checkpoint as LeRobot will (weights and processor states with
+    safetensors, configs as JSON), so that a truncated or corrupt file is named in one line before
+    the first episode, not as a traceback under a progress bar after the artifact was started."""
+    from safetensors.torch import load_file
+
+    for file in sorted(p for p in path.iterdir() if p.is_file()):
+        try:
+            if file.suffix == ".safetensors":
+                load_file(file)
+            elif file.suffix == ".json":
+                json.loads(file.read_text())
+        except Exception as error:  # noqa: BLE001  (safetensors and json raise several kinds)
+            kind = "safetensors" if file.suffix == ".safetensors" else "JSON"
+            reason = " ".join(str(error).split()) or type(error).__name__
+            raise EvaluationError(
+                f"--policies: {name}: {file} is not a readable {kind} file ({reason}): the checkpoint at {path} is "
+                "damaged. Copy it again or point the row at another checkpoint (e.g. an earlier one under checkpoints/)."
+            ) from None
 
 
 def checkpoint_hash(path: Path) -> str:

@@ -17,6 +17,7 @@ from pathlib import Path
 from lerobot.envs.configs import EnvConfig
 
 from lerobot_diffuser.cli import UserInputError
+from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
 
 BUILTIN = "builtin"
@@ -50,6 +51,9 @@ class MPCConfig:
     # Extra clearance in metres that the model counts as contact (default 0.01).
     collision_margin: float = 0.01
 
+    def __post_init__(self):
+        check_finite(self, "--mpc.")
+
 
 @dataclass
 class ExpertBaselineConfig:
@@ -59,6 +63,9 @@ class ExpertBaselineConfig:
     proportions: dict[str, float] | None = None
     # Gaussian noise on each position command, in action units (default 0.0: a clean oracle).
     noise_std: float = 0.0
+
+    def __post_init__(self):
+        check_finite(self, "--expert.")
 
 
 @dataclass
@@ -76,6 +83,9 @@ class FailureRulesConfig:
     data_range_margin: float = 0.1
     # A plan slower than this (ms) is a timing failure; None = only the policy's own latency budget (default None).
     latency_budget_ms: float | None = None
+
+    def __post_init__(self):
+        check_finite(self, "--failure.")
 
 
 @dataclass
@@ -115,6 +125,7 @@ class EvalConfig:
     failure: FailureRulesConfig = field(default_factory=FailureRulesConfig)
 
     def __post_init__(self):
+        check_finite(self)
         if self.replay is not None:
             return
         if not self.policies:

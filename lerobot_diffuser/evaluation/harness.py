@@ -32,9 +32,9 @@ from pathlib import Path
 import draccus
 import numpy as np
 
-from lerobot_diffuser.cli import exit_on_user_error
+from lerobot_diffuser.cli import check_config_file, exit_on_user_error, interrupt_on_sigterm
 from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig, EvaluationError
-from lerobot_diffuser.evaluation.panel import check_disjoint, parse_seed_panel
+from lerobot_diffuser.evaluation.panel import SEEDS_FLAG, check_disjoint, describe_panel, parse_seed_panel, raw_seed_spec
 from lerobot_diffuser.evaluation.perturbations import Perturbation, check_applicable, parse_perturbation
 
 PARTS = "parts"
@@ -105,6 +105,7 @@ class Harness:
                 self.checkpoints[name] = {"builtin": name}
                 continue
             from lerobot_diffuser.evaluation.agents import (
+                check_checkpoint_files,
                 checkpoint_hash,
                 resolve_checkpoint,
                 split_row_source,
@@ -113,10 +114,12 @@ class Harness:
 
             location, overrides = split_row_source(name, source)
             path = resolve_checkpoint(name, location)
+            check_checkpoint_files(name, path)
             root = training_dataset_root(path)
             note = check_disjoint(self.panel, name, root)
-            if note:
+            if note:  # said where the user looks, not only in report.md
                 self.notes.append(note)
+                print(f"warning: {note}", file=sys.stderr, flush=True)
             self.checkpoints[name] = {"path": str(path), "sha256": checkpoint_hash(path), "dataset_root": str(root) if root else None}
             if overrides:
                 self.checkpoints[name]["overrides"] = overrides
@@ -245,6 +248,7 @@ class Harness:
         from lerobot_diffuser.evaluation.report import finalize
 
         cfg = self.cfg
+        print(f"lerobot-diffuser-eval: {describe_panel(cfg.seeds, self.panel)}", flush=True)
         out = _prepare_output(cfg)
         config = self.run_config()
         if cfg.resume:
@@ -312,7 +316,10 @@ class Harness:
                     self._write_config(out, config)
                     for seed in todo:
                         rows = self.run_episode(agent, env, policy, perturbation, seed, logger)
-                        pd.DataFrame(rows).to_parquet(out / PARTS / _part_name(policy, perturbation, seed))
+                        # Written whole, then renamed: an interrupt mid-write leaves no part that --resume would trust.
+                        part = out / PARTS / _part_name(policy, perturbation, seed)
+                        pd.DataFrame(rows).to_parquet(part.with_suffix(".partial"))
+                        part.with_suffix(".partial").replace(part)
                         running["n"] += 1
                         running["success"] += any(r["success"] for r in rows)
                         running["collided"] += any(bool(r["collision"]) for r in rows)
@@ -394,6 +401,7 @@ def _plan_fields(record) -> dict:
         "warm_started": False,
         "filtered": False, "candidate_feasible": [], "candidate_reasons": [], "chosen_verdicts": "[]",
         "candidate_positions": "[]", "plan_positions": "[]", "plan_env_states": "[]", "timings_ms": "{}",
+        "input_corrections": "{}",
     }
     if record is None:
         return empty
@@ -427,6 +435,7 @@ def _plan_fields(record) -> dict:
         "plan_positions": json.dumps(np.round(states[chosen, :, :position_dims], 5).tolist()),
         "plan_env_states": json.dumps([] if env_block is None else np.round(states[chosen, :, env_block[0]:env_block[1]], 5).tolist()),
         "timings_ms": json.dumps(record.timings_ms),
+        "input_corrections": json.dumps(getattr(record, "input_corrections", {})),
     }
 
 
@@ -439,12 +448,56 @@ def replay(path: Path) -> Path:
             f"--replay={path} is not an evaluation artifact (needs config.json and episodes.parquet); pass the "
             "--output_dir of a lerobot-diffuser-eval run."
         )
+    _check_artifact_files(path)
     return finalize(path, merge_parts=False)
+
+
+def _check_artifact_files(path: Path) -> None:
+    """Name a damaged file of an artifact in one line (what --replay reads: config.json, the trace)."""
+    import pyarrow.parquet as pq
+
+    rebuild = (
+        "rerun the evaluation with its flags plus --resume=true, which rebuilds the trace from parts/"
+        if any((path / PARTS).glob("*.parquet")) else "rerun the evaluation into a new --output_dir"
+    )
+    try:
+        config = json.loads((path / "config.json").read_text())
+        if not isinstance(config, dict) or "config" not in config:
+            raise ValueError("no 'config' entry")
+    except (OSError, ValueError) as error:
+        raise EvaluationError(
+            f"--replay: {path / 'config.json'} is not an evaluation config ({' '.join(str(error).split())}): the "
+            f"artifact at {path} is damaged; {rebuild}."
+        ) from None
+    try:
+        pq.read_table(path / "episodes.parquet")
+    except Exception as error:  # noqa: BLE001  (pyarrow raises several kinds for a damaged file)
+        raise EvaluationError(
+            f"--replay: {path / 'episodes.parquet'} is not a readable parquet file ({' '.join(str(error).split())}): "
+            f"the artifact at {path} is damaged; {rebuild}."
+        ) from None
+
+
+def _seeds_as_written(argv: list[str]) -> list[str]:
+    """The command line with `--seeds` carried as the text the user wrote (command line or config
+    file), quoted so that draccus's YAML parser cannot turn `2:5` into the base-60 integer 125."""
+    from lerobot.configs.parser import filter_arg, parse_arg
+
+    raw = raw_seed_spec(argv, parse_arg("config_path", argv))
+    if raw is None:
+        return argv
+    return [*filter_arg(SEEDS_FLAG, argv), f"--{SEEDS_FLAG}={json.dumps(raw)}"]
 
 
 @exit_on_user_error
 def main() -> None:
     from lerobot.configs import parser
+
+    interrupt_on_sigterm()
+    argv = sys.argv[1:]
+    if "--help" not in argv and "-h" not in argv:
+        check_config_file(argv)
+        sys.argv[1:] = _seeds_as_written(argv)
 
     @parser.wrap()
     def _cli(cfg: EvalConfig):

@@ -13,12 +13,21 @@ from pathlib import Path
 
 from lerobot_diffuser.evaluation.config import EvaluationError
 
+SEEDS_FLAG = "seeds"
 NAMED_PANELS = {"test": (1_000_000, 1_000_050), "validation": (2_000_000, 2_000_050)}
 
 
 def parse_seed_panel(spec: str) -> list[int]:
-    """"test" | "validation" | "A:B" (A inclusive, B exclusive) | "[s1, s2, ...]" -> list of seeds."""
-    text = str(spec).strip()
+    """"test" | "validation" | "A:B" (A inclusive, B exclusive) | "[s1, s2, ...]" | "S" -> list of seeds.
+
+    `spec` must be the text the user wrote (see `raw_seed_spec`): a YAML parser has already turned
+    `2:5` into the base-60 integer 125 by the time draccus hands the field over."""
+    if not isinstance(spec, str):
+        raise EvaluationError(
+            f"--seeds={spec!r} reached the panel parser as a {type(spec).__name__}, not as the text that was "
+            "written; quote it, e.g. --seeds='2:5' or seeds: '2:5' in a config file."
+        )
+    text = spec.strip()
     if text in NAMED_PANELS:
         start, stop = NAMED_PANELS[text]
         return list(range(start, stop))
@@ -40,36 +49,58 @@ def parse_seed_panel(spec: str) -> list[int]:
     return seeds
 
 
-def collection_seeds(dataset_root: Path) -> set[int] | None:
-    """Env seeds used by a lerobot-diffuser-collect dataset (meta/collection.json), None if unknown."""
-    path = Path(dataset_root) / "meta" / "collection.json"
-    if not path.exists():
+def describe_panel(spec: str, seeds: list[int]) -> str:
+    """The resolved panel in one line, printed at the start of every run."""
+    return f"--seeds={spec}: {len(seeds)} seed{'s' if len(seeds) != 1 else ''}, first {seeds[0]}, last {seeds[-1]}"
+
+
+def raw_seed_spec(argv: list[str], config_path: str | None) -> str | None:
+    """The `seeds` value as the user wrote it: the last `--seeds=X` / `--seeds X` of the command
+    line, else the `seeds:` scalar of the config file as it stands in the file (read with
+    `yaml.compose`, which keeps a scalar's text, before any YAML 1.1 resolution). None if neither
+    sets it."""
+    from lerobot.configs.parser import parse_arg
+
+    found = None
+    for index, arg in enumerate(argv):  # parse_arg returns the first occurrence; argparse keeps the last
+        if arg.startswith(f"--{SEEDS_FLAG}=") or arg == f"--{SEEDS_FLAG}":
+            found = parse_arg(SEEDS_FLAG, argv[index:])
+    if found is not None or config_path is None:
+        return found
+    import yaml
+
+    try:
+        node = yaml.compose(Path(config_path).read_text())
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return None  # the config file's own check reports it
+    if not isinstance(node, yaml.MappingNode):
         return None
-    info = json.loads(path.read_text())
-    total = json.loads((Path(dataset_root) / "meta" / "info.json").read_text()).get("total_episodes", 0)
-    return set(range(int(info["seed"]), int(info["seed"]) + int(total)))
+    for key, value in node.value:
+        if isinstance(key, yaml.ScalarNode) and key.value == SEEDS_FLAG:
+            if isinstance(value, yaml.ScalarNode):
+                return value.value
+            if isinstance(value, yaml.SequenceNode):
+                return "[" + ",".join(item.value for item in value.value if isinstance(item, yaml.ScalarNode)) + "]"
+    return None
 
 
 def check_disjoint(panel: list[int], name: str, dataset_root: Path | None) -> str | None:
-    """Refuse a panel that shares seeds with the collection a policy was trained on.
+    """Refuse a panel that shares seeds with the collection a policy was trained on (followed
+    through labelled copies, `data/provenance.py`).
 
-    Returns a note when the training collection could not be found (the check could not be made)."""
+    Returns a note when the training seeds could not be established (the check could not be made)."""
+    from lerobot_diffuser.data.provenance import training_seeds
+
     if dataset_root is None:
-        return f"{name}: training dataset unknown; panel disjointness not checked"
-    seeds = collection_seeds(dataset_root)
+        return f"{name}: the checkpoint names no training dataset (no dataset.root in train_config.json); panel disjointness not checked"
+    seeds, found_in = training_seeds(dataset_root)
     if seeds is None:
-        # A labelled copy points at its source through meta/returns.json.
-        returns = Path(dataset_root) / "meta" / "returns.json"
-        if returns.exists():
-            source = json.loads(returns.read_text()).get("source_root")
-            if source:
-                seeds = collection_seeds(Path(source))
-    if seeds is None:
-        return f"{name}: no collection record under {dataset_root}; panel disjointness not checked"
+        return f"{name}: training seeds unknown ({found_in}); panel disjointness not checked"
     overlap = sorted(seeds.intersection(panel))
     if overlap:
+        shown = ", ".join(map(str, overlap[:5])) + (", ..." if len(overlap) > 5 else "")
         raise EvaluationError(
-            f"--seeds: {len(overlap)} panel seeds (e.g. {overlap[:3]}) were used to collect the training data of "
-            f"{name} ({dataset_root}); evaluate on held-out seeds, e.g. --seeds=test."
+            f"--seeds: {len(overlap)} panel seeds ({shown}) were used to collect the training data of "
+            f"{name} ({dataset_root}, seeds from {found_in}); evaluate on held-out seeds, e.g. --seeds=test."
         )
     return None

@@ -16,7 +16,8 @@ from lerobot_diffuser.evaluation.failures import EpisodeContext, failed, label_e
 from lerobot_diffuser.evaluation.metrics import fmt, summarise_group
 from lerobot_diffuser.evaluation.perturbations import parse_perturbation
 
-JSON_COLUMNS = ("candidate_positions", "plan_positions", "plan_env_states", "chosen_verdicts", "timings_ms", "scene")
+JSON_COLUMNS = ("candidate_positions", "plan_positions", "plan_env_states", "chosen_verdicts", "timings_ms", "scene",
+                "input_corrections")
 
 
 def load_trace(out: Path, merge_parts: bool):

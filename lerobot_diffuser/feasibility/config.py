@@ -5,6 +5,8 @@ Kept free of MuJoCo imports: LeRobot imports the policy configs for every comman
 
 from dataclasses import dataclass, field
 
+from lerobot_diffuser.config_checks import check_finite
+
 FALLBACKS = ("least_violating", "hold", "resample")
 
 
@@ -66,6 +68,7 @@ class FeasibilityConfig:
     max_resamples: int = 2
 
     def __post_init__(self):
+        check_finite(self, "--policy.feasibility.")
         if self.fallback not in FALLBACKS:
             raise ValueError(f"--policy.feasibility.fallback={self.fallback!r}: expected one of {FALLBACKS}.")
         if self.fallback == "hold" and self.hold_action is None:

@@ -41,6 +41,9 @@ class PlanRecord:
     timings_ms: {"encode": ..., "denoise": ..., "filter": ..., "total": ...}.
     executed_steps: how many of `executed_actions` `select_action` has sent so far (0 right after
         planning; n_action_steps once the chunk has run).
+    input_corrections: per observed key, the dimensions the state guard changed before the network
+        saw them (a dimension constant in the training data that was observed elsewhere, or a value
+        clamped to the widened training range; `policies/common/input_guard.py`); {} when none.
     action_source: "plan" (executed_actions are the chosen plan's own actions) or
         "inverse_dynamics_from_observed_state" (decision_diffuser: action j is computed at control
         step j from the observed state and the plan's state j + 1, and entry j is overwritten then;
@@ -64,6 +67,7 @@ class PlanRecord:
     timings_ms: dict[str, float] = field(default_factory=dict)
     executed_steps: int = 0
     action_source: str = "plan"
+    input_corrections: dict[str, list[int]] = field(default_factory=dict)
 
     @property
     def num_candidates(self) -> int:

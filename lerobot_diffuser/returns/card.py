@@ -68,6 +68,7 @@ def describe_returns(metadata: dict, command: str) -> str:
         "```",
         "",
         f"- **Success from:** {metadata['success_source'] or 'not used'}",
+        f"- **Source episodes' env seeds:** {_seed_summary(source.get('collection'))}",
         f"- **Discount:** {metadata['discount']}",
         f"- **Normalisation:** `{scale['formula']}` with raw_min = {scale['raw_min']:.6g}, "
         f"raw_max = {scale['raw_max']:.6g} (reward units)",
@@ -84,6 +85,13 @@ def describe_returns(metadata: dict, command: str) -> str:
         "```",
     ]
     return "\n".join(lines)
+
+
+def _seed_summary(collection: dict | None) -> str:
+    if not collection or not collection.get("episode_seeds"):
+        return "unknown (the source has no lerobot-diffuser-collect record); evaluations cannot check held-out seeds"
+    seeds = collection["episode_seeds"]
+    return f"{len(seeds)} episodes, seeds {min(seeds)}-{max(seeds)} (evaluate on seeds outside them)"
 
 
 def _histogram(values: np.ndarray) -> list[str]:

@@ -16,6 +16,7 @@ import logging
 import os
 import shlex
 import shutil
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,8 +36,10 @@ from lerobot.utils.io_utils import write_json
 from lerobot.utils.utils import init_logging
 from tqdm import tqdm
 
-from lerobot_diffuser.cli import exit_on_user_error
+from lerobot_diffuser.cli import check_config_file, exit_on_user_error
 from lerobot_diffuser.data.check import check_dataset_files
+from lerobot_diffuser.config_checks import check_finite
+from lerobot_diffuser.data.provenance import collection_provenance
 from lerobot_diffuser.returns import (
     EPISODE_RETURN_FEATURE,
     EPISODE_RETURN_KEY,
@@ -89,7 +92,8 @@ class LabelReturnsConfig:
     license: str | None = "apache-2.0"
 
     def __post_init__(self):
-        _validate_scalars(self)
+        _validate_scalars(self)  # its own sentence for the discount, then the generic check for the rest
+        check_finite(self)
 
 
 @dataclass
@@ -170,7 +174,15 @@ def label_returns(cfg: LabelReturnsConfig, progress: bool = True) -> LabelResult
             "formula": "episode_return = (undiscounted episode return - raw_min) / (raw_max - raw_min), or 1.0 "
             "where raw_max == raw_min; the same at every frame of an episode; 1.0 is the best episode in the data",
         },
-        "source": {"repo_id": cfg.repo_id, "total_episodes": len(episodes), "total_frames": len(rewards)},
+        # Where the frames came from, so that an evaluation can refuse the training seeds of a
+        # planner trained on this copy (data/provenance.py): the source's folder and its collection record.
+        "source": {
+            "repo_id": cfg.repo_id,
+            "root": str(Path(source.root).resolve()),
+            "total_episodes": len(episodes),
+            "total_frames": len(rewards),
+            "collection": collection_provenance(source.root),
+        },
     }
     new_columns = {
         LABELLED_REWARD_KEY: rewards.astype(np.float32),
@@ -424,6 +436,7 @@ def command_line(cfg: LabelReturnsConfig) -> str:
 @exit_on_user_error
 def main() -> None:
     init_logging()
+    check_config_file(sys.argv[1:])
     # draccus's own parser: its --help lists the fields of every reward spec.
     print(label_returns(draccus.parse(LabelReturnsConfig)).summary())
 

@@ -28,6 +28,7 @@ import numpy as np
 from lerobot.utils.constants import REWARD, SUCCESS
 
 from lerobot_diffuser.cli import UserInputError
+from lerobot_diffuser.config_checks import check_finite
 
 DEFAULT_COLLISION_KEY = "next.collision"
 DEFAULT_EPISODE_SUCCESS_KEY = "success"
@@ -91,6 +92,9 @@ class SuccessSource:
 class RewardSpec(draccus.ChoiceRegistry, abc.ABC):
     """How each frame's reward is computed: `--reward.type` picks a specification, `--reward.*` sets
     its fields. Subclasses register with `RewardSpec.register_subclass`."""
+
+    def __post_init__(self):
+        check_finite(self, "--reward.")
 
     @property
     def type(self) -> str:

@@ -11,6 +11,7 @@ from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_PREFIX, OBS_STATE
 
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
+from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.returns import RETURN_CONDITION_KEYS
 
 RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
@@ -74,6 +75,11 @@ class PlannerConfig(DiffusionConfig):
     # Filled by validate_features: dataset labels used as conditions (see take_condition_feature).
     condition_features: dict[str, PolicyFeature] | None = None
 
+    # A planned-state dimension whose range in the training data (max - min, in the feature's units) is below this is constant: the planner always sees its training value there, whatever is observed (LeRobot's normaliser would turn a change into ~1e6) (default 1e-6).
+    constant_state_floor: float = 1e-6
+    # Observed states are clamped to the training range widened by this fraction of it on each side before they reach the network, and the plan record says when; None = no clamp (default 0.5).
+    state_clamp_margin: float | None = 0.5
+
     # Zero loss on actions padded past the episode end (padded states repeat the last state).
     do_mask_loss_for_padding: bool = True
 
@@ -85,6 +91,7 @@ class PlannerConfig(DiffusionConfig):
     timestep_spacing: str = "trailing"
 
     def __post_init__(self):
+        check_finite(self, "--policy.")
         downsampling = 2 ** len(self.down_dims)
         if self.horizon % downsampling != 0:
             raise ValueError(
@@ -109,6 +116,13 @@ class PlannerConfig(DiffusionConfig):
             raise ValueError(
                 f"`ema_decay` must be in [0, 1) (0 or null = no weight average), got {self.ema_decay}. "
                 "The papers use --policy.ema_decay=0.995."
+            )
+        if self.constant_state_floor < 0:
+            raise ValueError(f"`constant_state_floor` must be >= 0 (0 = only dims with max == min), got {self.constant_state_floor}.")
+        if self.state_clamp_margin is not None and self.state_clamp_margin < 0:
+            raise ValueError(
+                f"`state_clamp_margin` must be >= 0 (a fraction of the training range) or null for no clamp, got "
+                f"{self.state_clamp_margin}."
             )
         if self.ema_start_step < 0:
             raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")

@@ -10,6 +10,7 @@ the conversion of every candidate to physical units, the plan record, and the ex
 average of the model's weights that it plans with (`update()`, called by lerobot-train).
 """
 
+import logging
 import time
 from collections import deque
 from dataclasses import dataclass
@@ -27,6 +28,7 @@ from lerobot_diffuser.feasibility.plan_record import PlanRecord
 from lerobot_diffuser.feasibility.selection import build_filters, select
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.ema import WeightAverage
+from lerobot_diffuser.policies.common.input_guard import StateGuard
 from lerobot_diffuser.policies.common.units import PhysicalUnits
 
 
@@ -78,6 +80,12 @@ class PlannerPolicy(PreTrainedPolicy):
         if goal_feature:
             unit_features[goal_feature] = config.input_features[goal_feature]
         self.units = PhysicalUnits(unit_features, config.normalization_mapping, dataset_stats)
+        self.state_guard = StateGuard(
+            self.units, [key for key in unit_features if key != ACTION], config.constant_state_floor, config.state_clamp_margin
+        )
+        if dataset_stats is not None and (note := self.state_guard.describe()):
+            logging.warning(note)  # once, where training starts; the checkpoint keeps the stats and the floor
+        self._input_corrections: dict[str, list[int]] = {}
         self.last_plan: PlanRecord | None = None
         self._collision_scene = None
         self._queues: dict[str, deque] = {}
@@ -128,10 +136,17 @@ class PlannerPolicy(PreTrainedPolicy):
         return torch.cat([previous[:, shift:], previous[:, -1:].expand(-1, shift, -1)], dim=1)
 
     def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+        batch, _ = self.state_guard.apply(batch)  # as at inference (input_guard.py); in-range data is unchanged
         return self.model.compute_loss(batch)
 
     def _history_batch(self, batch: dict[str, Tensor]) -> dict[str, Tensor]:
-        """Observations as (B, n_obs_steps, ...): from the queues online, or from an offline batch."""
+        """Observations as (B, n_obs_steps, ...), from the queues online or from an offline batch,
+        with the planned states bounded by the state guard (which values it changed:
+        `self._input_corrections`)."""
+        history, self._input_corrections = self.state_guard.apply(self._raw_history(batch))
+        return history
+
+    def _raw_history(self, batch: dict[str, Tensor]) -> dict[str, Tensor]:
         if any(len(self._queues[key]) > 0 for key in self._observation_keys):
             return {key: torch.stack(list(self._queues[key]), dim=1) for key in self._observation_keys}
         history = {}
@@ -220,6 +235,7 @@ class PlannerPolicy(PreTrainedPolicy):
         self.last_plan = self._record(history, candidates, physical, selection, executed)
         self.last_plan.resamples = resamples
         self.last_plan.warm_started = init_trajectory is not None
+        self.last_plan.input_corrections = self._input_corrections
         self.last_plan.timings_ms = {
             "encode": 1e3 * (t_encoded - t_start),
             "denoise": 1e3 * denoise_s,

@@ -38,6 +38,10 @@ class PhysicalUnits(nn.Module):
                     else torch.zeros(feature.shape)  # overwritten by the checkpoint's buffers
                 )
                 self.register_buffer(_buffer_name(key, stat), tensor)
+        # Which features have real statistics: those given now, or every one once a checkpoint's
+        # buffers are loaded (lerobot-train always passes the dataset's stats, so a checkpoint has them).
+        self.has_stats = {key: key in (dataset_stats or {}) for key in self.features}
+        self.register_load_state_dict_post_hook(lambda module, _incompatible: module.has_stats.update(dict.fromkeys(module.features, True)))
 
     def stat(self, key: str, stat: str) -> Tensor:
         return getattr(self, _buffer_name(key, stat))
