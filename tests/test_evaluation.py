@@ -67,6 +67,9 @@ def test_artifact_replay_rerun_and_determinism(reach_checkpoint, first_run, tmp_
     assert set(trace.policy) == {"diffuser", "mpc"} and set(trace.seed) == {5, 6}
     plans = trace[(trace.policy == "diffuser") & trace.planned]
     assert len(plans) and (plans.n_candidates == 3).all()
+    # The candidates' spread is recorded at every planning step, and the report says whether it predicts failure.
+    assert plans.path_disagreement.notna().all() and (plans.path_disagreement >= 0).all()
+    assert trace[trace.policy == "mpc"].path_disagreement.isna().all()
     # The harness handed the planner the live scene: every candidate has a collision verdict.
     assert all(reason != "unchecked" for reasons in plans.candidate_reasons for reason in reasons)
     metrics = json.loads((out / "metrics.json").read_text())["rows"]
@@ -75,6 +78,7 @@ def test_artifact_replay_rerun_and_determinism(reach_checkpoint, first_run, tmp_
     assert all(f["label"] in ("perception", "representation", "dynamics", "planning", "control", "data_coverage",
                               "timing", "evaluation") and f["evidence"] for f in failures)
     assert "## Postmortem" in (out / "report.md").read_text()
+    assert "disagreement" in metrics["diffuser|none"] and metrics["mpc|none"]["disagreement"] is None
 
     # --replay re-renders the report from the artifact alone.
     report = (out / "report.md").read_text()
@@ -90,6 +94,7 @@ def test_artifact_replay_rerun_and_determinism(reach_checkpoint, first_run, tmp_
     entities = str(RrdReader(str(out / "rollouts.rrd")).store().schema())
     assert "/diffuser/none/seed_5/plan/candidates" in entities
     assert "/diffuser/none/seed_5/plan/chosen" in entities
+    assert "/diffuser/none/seed_5/plan/disagreement_m" in entities
     assert "/mpc/none/seed_6/executed_path" in entities
 
     # The same panel, checkpoint and config give the same metrics (latency is wall-clock, not compared).

@@ -265,3 +265,20 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     open_loop = record.candidate_actions[:, 0, 1]
     assert not np.allclose(postprocessor(second).numpy(), open_loop, atol=1e-3)
     np.testing.assert_allclose(record.executed_actions[:, 1], postprocessor(second).numpy(), atol=1e-4)
+
+
+def test_value_guidance_scale_comes_from_the_value_labels_own_record(pusht_state_dataset):
+    """With the episode return as the value label, guide_scale converts by that label's span, not
+    the return-to-go's (it used to stay unconverted, span 1, for any label but the return-to-go)."""
+    from lerobot_diffuser.returns import load_return_metadata
+
+    metadata = load_return_metadata(pusht_state_dataset)
+    policy, *_ = policy_and_batch("diffuser", pusht_state_dataset, value_key="observation.episode_return")
+    assert policy.config.value_normalisation == metadata["episode_return_normalisation"]
+    assert policy.config.value_normalisation != metadata["normalisation"]
+
+
+def test_a_value_head_width_the_group_norm_cannot_split_is_refused_in_one_sentence():
+    with pytest.raises(ValueError, match=r"`value_hidden_dim` \(36\) must be even with value_hidden_dim / 2 a multiple of n_groups \(8\).*--policy.value_hidden_dim=32"):
+        make_config("diffuser", value_hidden_dim=36)
+    make_config("diffuser", value_hidden_dim=48)

@@ -256,3 +256,28 @@ def test_decision_diffuser_is_cold_by_default():
     policy = _policy("decision_diffuser")
     assert policy.config.warm_start is False and not policy.config.warm_start_enabled
     assert _replans(policy) == [False, False, False]
+
+
+def test_after_the_hold_fallback_the_next_plan_is_cold():
+    """The hold action ran, not the plan: there is no executed plan to continue."""
+    from lerobot_diffuser.feasibility.config import FeasibilityConfig
+
+    nowhere = FeasibilityConfig(workspace_low=[5.0, 5.0], workspace_high=[6.0, 6.0], workspace_dims=[0, 1],
+                                fallback="hold", hold_action=[0.0, 0.0])
+    policy = _policy("diffuser", warm_start=True, feasibility=nowhere)
+    assert _replans(policy) == [False, False, False]
+    assert policy.last_plan.status == ["fallback:hold"]
+    policy = _policy("diffuser", warm_start=True)  # the same without the fallback: warm
+    assert _replans(policy) == [False, True, True]
+
+
+def test_replanning_builds_no_scheduler_to_decide_on_warm_start(monkeypatch):
+    from lerobot_diffuser.policies.common import sampler
+
+    policy = _policy("diffuser")
+    _replans(policy, 1)
+    built = []
+    real = sampler._make_noise_scheduler
+    monkeypatch.setattr(sampler, "_make_noise_scheduler", lambda *a, **k: built.append(a) or real(*a, **k))
+    assert _replans(policy, 8) == [True, True]
+    assert built == []

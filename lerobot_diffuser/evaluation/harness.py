@@ -401,7 +401,7 @@ def _plan_fields(record) -> dict:
         "warm_started": False,
         "filtered": False, "candidate_feasible": [], "candidate_reasons": [], "chosen_verdicts": "[]",
         "candidate_positions": "[]", "plan_positions": "[]", "plan_env_states": "[]", "timings_ms": "{}",
-        "input_corrections": "{}",
+        "input_corrections": "{}", "path_disagreement": float("nan"), "score_disagreement": float("nan"),
     }
     if record is None:
         return empty
@@ -436,7 +436,13 @@ def _plan_fields(record) -> dict:
         "plan_env_states": json.dumps([] if env_block is None else np.round(states[chosen, :, env_block[0]:env_block[1]], 5).tolist()),
         "timings_ms": json.dumps(record.timings_ms),
         "input_corrections": json.dumps(getattr(record, "input_corrections", {})),
+        "path_disagreement": _first(getattr(record, "path_disagreement", None)),
+        "score_disagreement": _first(getattr(record, "score_disagreement", None)),
     }
+
+
+def _first(values) -> float:
+    return float("nan") if values is None else float(np.asarray(values).reshape(-1)[0])
 
 
 def replay(path: Path) -> Path:

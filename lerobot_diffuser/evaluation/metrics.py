@@ -18,6 +18,12 @@ Per policy x perturbation:
                                         filters on the first draw / where a fallback ran; Wilson
                                         over planning steps (steps of one episode are not
                                         independent: read the interval as optimistic)
+    disagreement                        rows that draw several candidates: how well the episode's
+                                        largest plan disagreement (PlanRecord.path_disagreement,
+                                        .score_disagreement) predicts failure, as AUROC (0.5 =
+                                        chance, 1 = every failed or colliding episode disagreed
+                                        more than every clean success), against "failed or
+                                        collided" and per failure label; stratified bootstrap
 """
 
 from __future__ import annotations
@@ -92,3 +98,41 @@ def fmt(metric: dict, percent: bool = False, digits: int = 2) -> str:
     return (
         f"{metric['value'] * scale:.{d}f}{suffix} [{metric['low'] * scale:.{d}f}, {metric['high'] * scale:.{d}f}]"
     )
+
+
+def auroc(positives, negatives, seed: int = 0) -> dict:
+    """P(score of a positive > score of a negative) + half the ties (the Mann-Whitney AUC), with a
+    95% stratified percentile-bootstrap interval; None where either side is empty."""
+    pos = np.asarray([v for v in positives if v is not None and np.isfinite(v)], dtype=float)
+    neg = np.asarray([v for v in negatives if v is not None and np.isfinite(v)], dtype=float)
+    result = {"value": None, "low": None, "high": None, "n_positive": int(len(pos)), "n_negative": int(len(neg))}
+    if len(pos) == 0 or len(neg) == 0:
+        return result
+
+    def auc(a: np.ndarray, b: np.ndarray) -> np.ndarray:  # a (R, P), b (R, N) -> (R,)
+        greater = (a[:, :, None] > b[:, None, :]).mean(axis=(1, 2))
+        ties = (a[:, :, None] == b[:, None, :]).mean(axis=(1, 2))
+        return greater + 0.5 * ties
+
+    rng = np.random.default_rng(seed)
+    draws = auc(pos[rng.integers(0, len(pos), (BOOTSTRAP_RESAMPLES, len(pos)))],
+                neg[rng.integers(0, len(neg), (BOOTSTRAP_RESAMPLES, len(neg)))])
+    low, high = np.percentile(draws, [2.5, 97.5])
+    return {**result, "value": float(auc(pos[None], neg[None])[0]), "low": float(low), "high": float(high)}
+
+
+def disagreement_metrics(episodes: list[dict], labels: dict[int, str]) -> dict | None:
+    """AUROC of each episode's largest plan disagreement for failure; `labels`: seed -> failure label."""
+    out = {}
+    for kind in ("path", "score"):
+        key = f"max_{kind}_disagreement"
+        if not any(e.get(key) is not None and np.isfinite(e[key]) for e in episodes):
+            continue
+        bad = [e for e in episodes if not e["success"] or e["collided"]]
+        good = [e for e in episodes if e["success"] and not e["collided"]]
+        by_label = {
+            label: auroc([e[key] for e in bad if labels.get(e["seed"]) == label], [e[key] for e in good])
+            for label in sorted(set(labels.values()))
+        }
+        out[kind] = {"failed_or_collided": auroc([e[key] for e in bad], [e[key] for e in good]), "by_label": by_label}
+    return out or None

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from lerobot_diffuser.evaluation.failures import EpisodeContext, failed, label_episode
-from lerobot_diffuser.evaluation.metrics import fmt, summarise_group
+from lerobot_diffuser.evaluation.metrics import disagreement_metrics, fmt, summarise_group
 from lerobot_diffuser.evaluation.perturbations import parse_perturbation
 
 JSON_COLUMNS = ("candidate_positions", "plan_positions", "plan_env_states", "chosen_verdicts", "timings_ms", "scene",
@@ -64,7 +64,14 @@ def episode_summary(rows: list[dict]) -> dict:
         "path_length": float(np.linalg.norm(np.diff(positions, axis=0), axis=1).sum()) if len(positions) > 1 else 0.0,
         "time_to_success": (success_steps[0] + 1) if success_steps else None,
         "error": rows[-1]["error"],
+        "max_path_disagreement": _max_finite(r.get("path_disagreement") for r in rows if r["planned"]),
+        "max_score_disagreement": _max_finite(r.get("score_disagreement") for r in rows if r["planned"]),
     }
+
+
+def _max_finite(values) -> float | None:
+    finite = [float(v) for v in values if v is not None and np.isfinite(v)]
+    return max(finite) if finite else None
 
 
 def _plans(rows: list[dict]) -> list[dict]:
@@ -122,6 +129,8 @@ def finalize(out: Path, merge_parts: bool = True) -> Path:
             group["failure_labels"] = dict(Counter(
                 f["label"] for f in failures if f["policy"] == policy and f["perturbation"] == perturbation
             ))
+            labels = {f["seed"]: f["label"] for f in failures if f["policy"] == policy and f["perturbation"] == perturbation}
+            group["disagreement"] = disagreement_metrics([summaries[k] for k in keys], labels)
             metrics["rows"][f"{policy}|{perturbation}"] = {"policy": policy, "perturbation": perturbation, **group}
     (out / "metrics.json").write_text(json.dumps(metrics, indent=1))
     (out / "failures.json").write_text(json.dumps(failures, indent=1))
@@ -190,6 +199,7 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
             continue
         lines.append(f"| {row['policy']} | {row['perturbation']} | {_delta(row, base, 'success_rate')} | "
                      f"{_delta(row, base, 'collision_rate')} |")
+    lines += _disagreement_section(rows)
     lines.append("\n## Postmortem: failed episodes by label\n")
     if not failures:
         lines.append("No episode failed.")
@@ -203,6 +213,32 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
             lines.append(f"  - {label}, e.g. seed {example['seed']}: {example['evidence']}")
     lines.append("\nPlots: `success_collision.png`, `paths.png`.\n")
     return "\n".join(lines) + "\n"
+
+
+def _auc(metric: dict | None) -> str:
+    if not metric or metric.get("value") is None:
+        return "n/a"
+    return f"{metric['value']:.2f} [{metric['low']:.2f}, {metric['high']:.2f}] ({metric['n_positive']} vs {metric['n_negative']})"
+
+
+def _disagreement_section(rows: dict) -> list[str]:
+    """Does the candidates' spread predict failure? One line per row that drew several candidates."""
+    with_spread = [r for r in rows.values() if r.get("disagreement")]
+    if not with_spread:
+        return []
+    lines = [
+        "\n## Plan disagreement as a failure predictor\n",
+        "Per episode, the largest disagreement of its plans (path: mean pairwise distance of the candidates' planned "
+        "end-effector paths; score: std of their value scores); AUROC for 'failed or collided' against clean "
+        "successes (0.5 = chance), 95% stratified bootstrap, (failed vs clean episodes).\n",
+        "| policy | perturbation | path AUROC | score AUROC | path AUROC by failure label |\n|---|---|---|---|---|",
+    ]
+    for r in with_spread:
+        path, score = r["disagreement"].get("path") or {}, r["disagreement"].get("score") or {}
+        by_label = "; ".join(f"{label} {_auc(m)}" for label, m in (path.get("by_label") or {}).items()) or "n/a"
+        lines.append(f"| {r['policy']} | {r['perturbation']} | {_auc(path.get('failed_or_collided'))} | "
+                     f"{_auc(score.get('failed_or_collided'))} | {by_label} |")
+    return lines
 
 
 def summary_table(out: Path) -> str:

@@ -41,6 +41,11 @@ class PlanRecord:
     timings_ms: {"encode": ..., "denoise": ..., "filter": ..., "total": ...}.
     executed_steps: how many of `executed_actions` `select_action` has sent so far (0 right after
         planning; n_action_steps once the chunk has run).
+    path_disagreement: (B,) how far apart the candidates' planned end-effector paths are: the mean
+        over candidate pairs of the mean distance between their positions at the same planned step
+        (state units: metres in robosuite); None with one candidate. A per-plan uncertainty.
+    score_disagreement: (B,) the standard deviation of the candidates' scores (value units), None
+        without scores or with one candidate.
     input_corrections: per observed key, the dimensions the state guard changed before the network
         saw them (a dimension constant in the training data that was observed elsewhere, or a value
         clamped to the widened training range; `policies/common/input_guard.py`); {} when none.
@@ -68,7 +73,28 @@ class PlanRecord:
     executed_steps: int = 0
     action_source: str = "plan"
     input_corrections: dict[str, list[int]] = field(default_factory=dict)
+    path_disagreement: np.ndarray | None = None
+    score_disagreement: np.ndarray | None = None
 
     @property
     def num_candidates(self) -> int:
         return self.candidate_actions.shape[1]
+
+
+def path_disagreement(candidate_states: np.ndarray, position_dims: int) -> np.ndarray | None:
+    """(B, N, H, S) planned states -> (B,) mean pairwise distance of the candidates' planned
+    positions (the first `position_dims` state dims), averaged over the planned steps; None for N = 1."""
+    positions = np.asarray(candidate_states, dtype=np.float64)[..., :position_dims]
+    n = positions.shape[1]
+    if n < 2:
+        return None
+    distances = np.linalg.norm(positions[:, :, None] - positions[:, None, :], axis=-1).mean(axis=-1)  # (B, N, N)
+    upper = np.triu_indices(n, k=1)
+    return distances[:, upper[0], upper[1]].mean(axis=-1)
+
+
+def score_disagreement(scores: np.ndarray | None) -> np.ndarray | None:
+    """(B, N) candidate scores -> (B,) their standard deviation; None without scores or with N = 1."""
+    if scores is None or np.asarray(scores).shape[1] < 2:
+        return None
+    return np.asarray(scores, dtype=np.float64).std(axis=1)

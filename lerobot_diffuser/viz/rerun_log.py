@@ -10,7 +10,7 @@ In your own rollout loop, one call logs a planning step:
 
 Every candidate's planned end-effector path is a 3-D line strip coloured by its verdict (green:
 feasible, red: rejected, grey: not checked) and labelled with the reason, the chosen plan is a
-thicker gold strip, and the plan's latency is a scalar timeline. `RolloutLogger` adds what the
+thicker gold strip, and the plan's latency and the candidates' disagreement are scalar timelines. `RolloutLogger` adds what the
 evaluation harness logs per episode: camera frames, robot and environment state, executed
 actions, the executed path and the static scene (target, obstacle) when the env has one.
 """
@@ -60,6 +60,10 @@ def log_plan_record(
     )
     if record.timings_ms.get("total") is not None:
         rec.log(f"{entity}/latency_ms", rr.Scalars(float(record.timings_ms["total"])))
+    if record.path_disagreement is not None:  # the candidates' spread: a per-plan uncertainty
+        rec.log(f"{entity}/disagreement_m", rr.Scalars(float(record.path_disagreement[batch_index])))
+    if record.score_disagreement is not None:
+        rec.log(f"{entity}/score_disagreement", rr.Scalars(float(record.score_disagreement[batch_index])))
 
 
 class RolloutLogger:

@@ -145,11 +145,13 @@ class PlannerConfig(DiffusionConfig):
         """Why this schedule cannot warm-start, or None. A warm start must re-noise below the
         schedule's first step (at or above it is a cold start) and at or above its last (below it
         no step would denoise)."""
-        from lerobot_diffuser.policies.common.sampler import make_noise_scheduler
+        from lerobot_diffuser.policies.common.sampler import reverse_timesteps
 
-        scheduler = make_noise_scheduler(self)
-        scheduler.set_timesteps(self.num_inference_steps or self.num_train_timesteps)
-        steps = scheduler.timesteps.tolist()
+        # Cached by the fields that decide the schedule: the policy asks before every replan.
+        steps = reverse_timesteps(
+            self.noise_scheduler_type, self.num_train_timesteps, self.num_inference_steps or self.num_train_timesteps,
+            self.timestep_spacing,
+        )
         if len(steps) < 2:
             return (
                 f"--policy.warm_start=true runs fewer reverse steps than a cold plan, which has {len(steps)} "

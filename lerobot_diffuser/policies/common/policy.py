@@ -24,7 +24,7 @@ from torch import Tensor, nn
 from lerobot_diffuser.cli import PolicyFeatureError
 from lerobot_diffuser.feasibility.collision import MujocoScene
 from lerobot_diffuser.feasibility.filters import CandidateBatch
-from lerobot_diffuser.feasibility.plan_record import PlanRecord
+from lerobot_diffuser.feasibility.plan_record import PlanRecord, path_disagreement, score_disagreement
 from lerobot_diffuser.feasibility.selection import build_filters, select
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.ema import WeightAverage
@@ -123,8 +123,11 @@ class PlannerPolicy(PreTrainedPolicy):
         """The previous chosen plan advanced by the steps executed since, its last step held to fill
         the horizon; None for a cold start: warm_start off, the first plan since reset(), or a plan
         none of whose actions ran through select_action (a caller of predict_action_chunk alone,
-        e.g. LeRobot's async inference, executes chunks on its own clock, which this cannot shift by)."""
+        e.g. LeRobot's async inference, executes chunks on its own clock, which this cannot shift by),
+        or a plan whose chunk was replaced by the hold fallback's action."""
         if not self.config.warm_start_enabled or self.last_plan is None or self.last_plan.executed_steps == 0:
+            return None
+        if self._hold.any():  # the hold fallback ran, not the plan: nothing of it to continue
             return None
         previous = self._chosen_trajectory
         if previous.shape[0] != batch_size:
@@ -261,18 +264,22 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def _record(self, history, candidates: PlannedCandidates, physical, selection, executed: Tensor) -> PlanRecord:
         actions, states, blocks = physical
+        scores = self._numpy(candidates.scores)
         return PlanRecord(
             observation={key: self._numpy(self.units.unnormalize(key, history[key][:, -1])) for key, _ in blocks},
             conditioning=candidates.conditioning,
             candidate_actions=actions,
             candidate_states=states,
             state_keys=blocks,
-            scores=self._numpy(candidates.scores),
+            scores=scores,
             chosen_index=selection.chosen_index.astype(int),
             executed_actions=self._numpy(self.units.unnormalize(ACTION, executed)),
             verdicts=selection.verdicts,
             status=selection.status,
             over_budget=selection.over_budget,
+            # The robot state's first (up to 3) dims are the end-effector position in our tasks.
+            path_disagreement=path_disagreement(states, min(3, blocks[0][1])),
+            score_disagreement=score_disagreement(scores),
         )
 
     @torch.no_grad()

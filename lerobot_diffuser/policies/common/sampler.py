@@ -26,6 +26,7 @@ caller computed once per plan, and `drop_condition` is a bool tensor (batch,) sa
 must ignore the classifier-free condition.
 """
 
+import functools
 from collections.abc import Callable
 
 import torch
@@ -71,6 +72,19 @@ def make_noise_scheduler(config) -> DDPMScheduler | DDIMScheduler:
         prediction_type=config.prediction_type,
         timestep_spacing=config.timestep_spacing,
     )
+
+
+@functools.lru_cache(maxsize=64)
+def reverse_timesteps(scheduler_type: str, num_train_timesteps: int, num_inference_steps: int, timestep_spacing: str) -> tuple[int, ...]:
+    """The training timesteps a plan's reverse steps visit (first = noisiest), for a schedule.
+
+    Which timesteps the steps visit depends on these four settings only (not on the betas);
+    the DDIM / DDPM grids are diffusers' own `set_timesteps`."""
+    scheduler = _make_noise_scheduler(
+        scheduler_type, num_train_timesteps=num_train_timesteps, timestep_spacing=timestep_spacing
+    )
+    scheduler.set_timesteps(num_inference_steps)
+    return tuple(int(t) for t in scheduler.timesteps)
 
 
 def noised_for_training(

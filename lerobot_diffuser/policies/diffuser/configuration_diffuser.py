@@ -161,6 +161,19 @@ class DiffuserConfig(PlannerConfig):
     # Recorded at training time from the dataset's meta/returns.json: the raw return scale that converts guide_scale (default None).
     value_normalisation: dict | None = None
 
+    def __post_init__(self):
+        super().__post_init__()
+        # The value head's two stages have value_hidden_dim / 2 and value_hidden_dim channels, each
+        # group-normalised in n_groups groups (networks.ValueHead).
+        half = self.value_hidden_dim // 2
+        if self.value_hidden_dim < 2 or self.value_hidden_dim % 2 or half % self.n_groups:
+            good = 2 * self.n_groups * max(1, round(self.value_hidden_dim / (2 * self.n_groups)))
+            raise ValueError(
+                f"`value_hidden_dim` ({self.value_hidden_dim}) must be even with value_hidden_dim / 2 a multiple of "
+                f"n_groups ({self.n_groups}): the value head's stages of {half} and {self.value_hidden_dim} channels "
+                f"are group-normalised in {self.n_groups} groups. Use e.g. --policy.value_hidden_dim={good}."
+            )
+
     def validate_features(self) -> None:
         super().validate_features()
         has_value = self.take_condition_feature(self.value_key)

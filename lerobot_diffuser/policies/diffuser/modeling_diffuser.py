@@ -20,7 +20,7 @@ from lerobot_diffuser.policies.common.sampler import (
     sample,
 )
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
-from lerobot_diffuser.returns import load_return_metadata
+from lerobot_diffuser.returns import condition_normalisation, load_return_metadata
 
 
 class DiffuserModel(nn.Module):
@@ -154,8 +154,8 @@ class DiffuserPolicy(PlannerPolicy):
         if dataset_meta is not None and config.train_value:
             # The raw return scale that converts guide_scale to our [0, 1] value units (saved in config.json).
             metadata = load_return_metadata(dataset_meta.root)
-            if metadata and metadata.get("return_key") == config.value_key:
-                config.value_normalisation = metadata.get("normalisation")
+            if metadata:  # the value label's own record (return-to-go or episode return)
+                config.value_normalisation = condition_normalisation(metadata, config.value_key)
 
     def make_model(self, config: DiffuserConfig) -> DiffuserModel:
         return DiffuserModel(config)
