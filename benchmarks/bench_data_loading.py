@@ -1,11 +1,11 @@
 """Data loading per training sample: the planners against Diffusion Policy, before and after the
 per-feature windows that fix LeRobot issue 2794 for them, and with LeRobot's windowed query or the
-one-column views of `lerobot_diffuser.data.column_views`.
+one-column views of `lerobot_diffuser.compat.dataset_queries`.
 
 LeRobot gives every `observation.*` key the same delta indices, so with LeRobot's own windows a
 planner (history + horizon) loaded horizon + n_obs_steps - 1 camera frames per sample where
 Diffusion Policy loads n_obs_steps, and queried both return labels over the whole window.
-`lerobot_diffuser.policies.common.delta_timestamps` gives cameras their history only and the
+`lerobot_diffuser.compat.training_windows` gives cameras their history only and the
 labels their current frame (what `lerobot-train` now does for a planner).
 
 Writes small real PushT datasets (LeRobot's pusht simulator; images stored as PNG in the parquet
@@ -16,6 +16,7 @@ files, as our collectors do for small datasets), labels them with returns, and t
 """
 
 import argparse
+import os
 import platform
 import tempfile
 import time
@@ -24,11 +25,9 @@ from pathlib import Path
 import torch
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
-from lerobot.datasets.dataset_reader import DatasetReader
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
 
-from lerobot_diffuser.data import column_views
-from lerobot_diffuser.policies.common import delta_timestamps
+from lerobot_diffuser.compat import dataset_queries, training_windows
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
     DecisionDiffuserConfig,
 )
@@ -62,8 +61,8 @@ def main():
             planner = DecisionDiffuserConfig(**common)
             if with_images:
                 diffusion.input_features = {"observation.image": PolicyFeature(type=FeatureType.VISUAL, shape=(3, 96, 96))}
-            lerobot_windows = delta_timestamps._lerobot_resolve_delta_timestamps
-            planner_windows = delta_timestamps.resolve_delta_timestamps(planner, meta)
+            lerobot_windows = training_windows._lerobot_resolve_delta_timestamps
+            planner_windows = training_windows.resolve_delta_timestamps(planner, meta)
             variants = {  # name: (delta timestamps, LeRobot's own windowed query)
                 "diffusion_policy, as shipped": (lerobot_windows(diffusion, meta), True),
                 "planner, as shipped (issue 2794)": (lerobot_windows(planner, meta), True),
@@ -72,12 +71,12 @@ def main():
                 "planner, per-feature windows + one-column queries": (planner_windows, False),
             }
             for name, (deltas, shipped_query) in variants.items():
-                query = column_views._lerobot_query_hf_dataset if shipped_query else column_views._query_hf_dataset
-                DatasetReader._query_hf_dataset = query
-                dataset = LeRobotDataset(REPO_ID, root=root, delta_timestamps=deltas)
+                # A plain dict takes LeRobot's query; the opt-in gives any dataset the one-column one.
+                os.environ[dataset_queries.OPT_IN] = "0" if shipped_query else "1"
+                dataset = LeRobotDataset(REPO_ID, root=root, delta_timestamps=dict(deltas))
                 frames = {key: len(value) for key, value in deltas.items()}
                 rows.append((with_images, name, samples_per_s(dataset, args.samples), frames))
-            DatasetReader._query_hf_dataset = column_views._query_hf_dataset
+            os.environ.pop(dataset_queries.OPT_IN)
     for with_images, name, rate, frames in rows:
         print(f"{'camera' if with_images else 'state-only':10s} {name:50s} {rate:7.1f} samples/s  frames per key {frames}")
     print(f"machine: {platform.processor() or platform.machine()}, one process, torch {torch.__version__}")

@@ -26,7 +26,7 @@ from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
 from lerobot.policies.factory import make_policy, make_pre_post_processors
 
 from lerobot_diffuser.evaluation.agents import load_row_config, resolve_checkpoint, training_dataset_root
-from lerobot_diffuser.policies.common.delta_timestamps import resolve_delta_timestamps
+from lerobot_diffuser.compat.training_windows import resolve_delta_timestamps
 
 
 def path_stats(positions: torch.Tensor) -> tuple[float, float]:

@@ -4,10 +4,11 @@ the planners next to LeRobot's Diffusion Policy on the same dataset, one run aft
 Each row is a real `lerobot-train` run of `--steps` steps; the numbers are the `updt_s` and `data_s`
 LeRobot logs over the last `--steps / 2` steps (the first half is warm-up). Diffusion Policy trains
 on the unlabelled dataset (it has no use for return labels), the planners on the labelled one.
-Importing `lerobot_diffuser` changes two things in LeRobot's data path: per-feature windows for the
-planners (`policies/common/delta_timestamps.py`, LeRobot issue 2794) and one-column windowed
-queries for every policy (`data/column_views.py`). Rows marked "as shipped" undo both in that
-run: Diffusion Policy always, the planners with `--as_shipped`.
+Importing `lerobot_diffuser` changes two things in LeRobot's data path, for our planners only:
+per-feature windows (`compat/training_windows.py`, LeRobot issue 2794) and one-column windowed
+queries (`compat/dataset_queries.py`). Diffusion Policy's second row opts in to the one-column
+queries (`LEROBOT_DIFFUSER_FAST_QUERIES=1`: its same data path); rows marked "as shipped" undo both
+in that run: Diffusion Policy's first row, the planners with `--as_shipped`.
 
     python benchmarks/bench_training.py --unlabelled_root=outputs/data/obstacle_reach_state_25k \
         --labelled_root=outputs/data/obstacle_reach_state_25k_rtg [--steps 40] [--num_workers 0] \
@@ -24,6 +25,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from lerobot_diffuser.compat.dataset_queries import OPT_IN
+
 # Runs lerobot-train in this interpreter; "as shipped": without the plugin's two data-path changes.
 TRAIN = """
 import sys
@@ -32,7 +35,7 @@ from lerobot.datasets import factory
 from lerobot.datasets.dataset_reader import DatasetReader
 if {as_shipped}:
     factory.resolve_delta_timestamps = factory.resolve_delta_timestamps.__wrapped__
-    DatasetReader._query_hf_dataset = DatasetReader._query_hf_dataset.__wrapped__
+    DatasetReader.__init__ = DatasetReader.__init__.__wrapped__
 from lerobot.scripts.lerobot_train import main
 sys.argv = ["lerobot-train"] + sys.argv[1:]
 main()
@@ -56,6 +59,8 @@ def train(policy_type: str, root: str, args, as_shipped: bool, output_dir: Path)
     if policy_type == "diffusion":
         command.append("--policy.noise_scheduler_type=DDIM")
     env = {**os.environ, "HF_HUB_OFFLINE": "1"}
+    if policy_type == "diffusion" and not as_shipped:
+        env[OPT_IN] = "1"  # Diffusion Policy on the same (opt-in) data path as the planners
     result = subprocess.run(command, capture_output=True, text=True, env=env, check=False)
     lines = LOG_LINE.findall(result.stdout + result.stderr)
     if result.returncode != 0 or not lines:

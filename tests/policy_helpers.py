@@ -6,7 +6,7 @@ import torch
 from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
 from lerobot.policies.factory import make_policy, make_pre_post_processors
 
-from lerobot_diffuser.policies.common.delta_timestamps import resolve_delta_timestamps
+from lerobot_diffuser.compat.training_windows import resolve_delta_timestamps
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
     DecisionDiffuserConfig,
 )

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from lerobot_diffuser.evaluation.metrics import auroc, disagreement_metrics
-from lerobot_diffuser.feasibility.plan_record import path_disagreement, score_disagreement
+from lerobot_diffuser.plan_record import path_disagreement, score_disagreement
 
 
 def test_path_disagreement_is_the_mean_pairwise_distance_of_the_planned_paths():

@@ -17,7 +17,8 @@ from pathlib import Path
 import pytest
 from cli_helpers import BIN, run_cli, train_args
 
-from lerobot_diffuser.evaluation.config import EvaluationError, ExpertBaselineConfig, FailureRulesConfig, MPCConfig
+from lerobot_diffuser.errors import EvaluationError
+from lerobot_diffuser.evaluation.config import ExpertBaselineConfig, FailureRulesConfig, MPCConfig
 from lerobot_diffuser.evaluation.panel import parse_seed_panel, raw_seed_spec
 
 ENV = ["--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state"]

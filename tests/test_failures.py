@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from lerobot_diffuser.evaluation.config import FailureRulesConfig
 from lerobot_diffuser.evaluation.failures import EpisodeContext, failed, label_episode
 from lerobot_diffuser.evaluation.report import episode_summary
 
@@ -27,7 +28,8 @@ def _plan(step, xs, **extra):
 def _label(rows, **ctx):
     summary = episode_summary(rows)
     assert failed(summary)
-    return label_episode(summary, rows, EpisodeContext(**ctx))
+    rules = {name: ctx.pop(name) for name in ("latency_budget_ms", "tracking_tolerance") if name in ctx}
+    return label_episode(summary, rows, EpisodeContext(**ctx, rules=FailureRulesConfig(**rules)))
 
 
 def test_timeout_with_followed_plans_is_planning():
@@ -103,3 +105,18 @@ def test_observation_perturbation_that_breaks_a_clean_success_is_perception():
 @pytest.mark.parametrize("success,collision,expected", [(True, False, False), (False, False, True), (True, True, True)])
 def test_what_counts_as_failed(success, collision, expected):
     assert failed(episode_summary([_row(0, success=success, collision=collision)])) is expected
+
+
+def test_a_new_rule_is_one_registered_class(monkeypatch):
+    from lerobot_diffuser.evaluation import failures
+
+    monkeypatch.setattr(failures, "RULES", list(failures.RULES))
+
+    @failures.failure_rule
+    class Everything:  # registered last: never reached while TimedOut decides every episode before it
+        def __call__(self, summary, rows, ctx):
+            return "evaluation", "never"
+
+    failures.RULES.insert(0, failures.RULES.pop())  # and first, it decides
+    rows = [_row(0, 0.0), _row(1, 0.0)]
+    assert _label(rows) == ("evaluation", "never")

@@ -123,3 +123,28 @@ def test_latency_budget_selects_among_what_was_checked(pusht_state_dataset):
     checked = [len(v) > 0 for v in record.verdicts[0]]
     assert checked == [True, True] + [False] * 6  # the first group is always checked
     assert record.chosen_index[0] in (0, 1)
+
+
+def test_a_new_filter_is_one_registered_class(monkeypatch):
+    """build_filters runs every registered filter that its settings turn on, in registration order."""
+    from lerobot_diffuser.feasibility import filters
+    from lerobot_diffuser.feasibility.config import FeasibilityConfig
+    from lerobot_diffuser.feasibility.selection import build_filters
+
+    assert [f.name for f in filters.FILTERS] == ["action_bounds", "rate_limits", "workspace", "collision"]
+    monkeypatch.setattr(filters, "FILTERS", list(filters.FILTERS))
+
+    @filters.register_filter
+    class GripperClosed(filters.FeasibilityFilter):
+        name = "gripper_closed"
+
+        def check(self, candidates):
+            feasible = candidates.actions[..., -1].max(axis=-1) <= 0
+            return filters.FilterResult(feasible, (~feasible).astype(float), np.where(feasible, "", "gripper opens"))
+
+        @classmethod
+        def from_config(cls, config, action_min, action_max, scene=None):
+            return cls()
+
+    built = build_filters(FeasibilityConfig(action_bounds=True), np.zeros(2), np.ones(2))
+    assert [f.name for f in built] == ["action_bounds", "gripper_closed"]

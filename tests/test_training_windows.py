@@ -72,16 +72,18 @@ def test_the_losses_read_a_windowed_and_an_unwindowed_label_alike(pusht_image_da
 
 @pytest.mark.parametrize("dataset", ["pusht_image_dataset", "pusht_state_dataset"])
 def test_one_column_queries_give_lerobots_own_samples(dataset, request, monkeypatch):
-    """data/column_views.py reads a window one column at a time; the samples are LeRobot's, bit for bit."""
-    from lerobot.datasets.dataset_reader import DatasetReader
-
-    from lerobot_diffuser.data import column_views
+    """compat/dataset_queries.py reads a planner's window one column at a time; the samples are
+    LeRobot's, bit for bit, and the one-column path is the one that ran."""
+    from lerobot_diffuser.compat import dataset_queries
 
     root = request.getfixturevalue(dataset)
-    assert DatasetReader._query_hf_dataset is column_views._query_hf_dataset
+    monkeypatch.setattr(dataset_queries, "QUERY_COUNTS", {"one_column": 0, "fallback": 0})
     fast = [train_sample_at(root, make_config("decision_diffuser"), i) for i in (0, 5, 23, 40)]
-    monkeypatch.setattr(DatasetReader, "_query_hf_dataset", column_views._lerobot_query_hf_dataset)
+    assert dataset_queries.QUERY_COUNTS == {"one_column": 4, "fallback": 0}
+    # LeRobot's own query: the same windows as a plain dict, which is not marked as a planner's.
+    monkeypatch.setattr(dataset_queries, "PlannerWindows", type("Unused", (), {}))
     shipped = [train_sample_at(root, make_config("decision_diffuser"), i) for i in (0, 5, 23, 40)]
+    assert dataset_queries.QUERY_COUNTS["one_column"] == 4
     for a, b in zip(fast, shipped):
         assert a.keys() == b.keys()
         for key in a:
@@ -89,3 +91,19 @@ def test_one_column_queries_give_lerobots_own_samples(dataset, request, monkeypa
                 assert torch.equal(a[key], b[key]), key
             else:
                 assert a[key] == b[key], key
+
+
+def test_other_policies_keep_lerobots_query_unless_they_opt_in(pusht_state_dataset, monkeypatch):
+    from lerobot_diffuser.compat import dataset_queries
+
+    config = DiffusionConfig(device="cpu", horizon=8, n_obs_steps=2, n_action_steps=4, pretrained_backbone_weights=None)
+    monkeypatch.setattr(dataset_queries, "QUERY_COUNTS", {"one_column": 0, "fallback": 0})
+    monkeypatch.delenv(dataset_queries.OPT_IN, raising=False)
+    shipped = train_sample_at(pusht_state_dataset, config, 7)
+    assert dataset_queries.QUERY_COUNTS["one_column"] == 0
+    monkeypatch.setenv(dataset_queries.OPT_IN, "1")
+    opted_in = train_sample_at(pusht_state_dataset, config, 7)
+    assert dataset_queries.QUERY_COUNTS == {"one_column": 1, "fallback": 0}
+    for key in shipped:
+        if isinstance(shipped[key], torch.Tensor):
+            assert torch.equal(shipped[key], opted_in[key]), key

@@ -13,7 +13,7 @@ import pyarrow.parquet as pq
 from lerobot.datasets.io_utils import load_info
 from lerobot.datasets.utils import DATA_DIR, DEFAULT_TASKS_PATH, EPISODES_DIR, INFO_PATH
 
-from lerobot_diffuser.cli import UserInputError
+from lerobot_diffuser.errors import UserInputError
 
 _INFO_KEYS = ("codebase_version", "fps", "features", "total_episodes", "total_frames", "data_path")
 DOWNLOAD_AGAIN = "Download it again (remove the folder and leave --root out to fetch it from the Hub) or record it again."

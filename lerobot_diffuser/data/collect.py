@@ -38,13 +38,14 @@ from lerobot.utils.constants import (
 )
 from tqdm import tqdm
 
-from lerobot_diffuser.cli import UserInputError, check_config_file, exit_on_user_error, interrupt_on_sigterm
+from lerobot_diffuser.cli import check_config_file, exit_on_user_error, interrupt_on_sigterm
+from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.card import card_kwargs, write_card
 from lerobot_diffuser.data.check import check_dataset_files
-from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.experts import ExpertConfig, make_expert
 from lerobot_diffuser.data.provenance import COLLECTION_FILE, EPISODES_FILE
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
+from lerobot_diffuser.errors import UserInputError
 from lerobot_diffuser.envs.spec import (
     ACTION_NAMES,
     ENV_STATE_NAMES,

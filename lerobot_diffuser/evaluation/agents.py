@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from lerobot_diffuser.evaluation.config import EvaluationError
+from lerobot_diffuser.compat.lerobot_internals import normalizer_stats, set_num_inference_steps, will_plan
+from lerobot_diffuser.errors import EvaluationError
 
 _CHECKPOINT_FILES = ("config.json", "model.safetensors")
 
@@ -84,7 +85,7 @@ def load_row_config(name: str, path: Path, overrides: list[str]):
     import draccus
     from lerobot.configs.policies import PreTrainedConfig
 
-    from lerobot_diffuser.cli import user_message
+    from lerobot_diffuser.compat.draccus_errors import user_message
 
     config = PreTrainedConfig.from_pretrained(path)
     if not overrides:
@@ -167,8 +168,8 @@ class LeRobotAgent:
         self.config = config
         check_features(name, config, env_cfg)
         self.policy = make_policy(cfg=config, env_cfg=env_cfg).eval()
-        if overrides.get("num_inference_steps") and hasattr(self.policy, "diffusion"):
-            self.policy.diffusion.num_inference_steps = overrides["num_inference_steps"]  # Diffusion Policy keeps a copy
+        if overrides.get("num_inference_steps"):
+            set_num_inference_steps(self.policy, overrides["num_inference_steps"])
         self.preprocessor, self.postprocessor = make_pre_post_processors(
             policy_cfg=config, pretrained_path=str(path), preprocessor_overrides={"device_processor": {"device": device}}
         )
@@ -191,10 +192,7 @@ class LeRobotAgent:
         self.last_plan = None
 
     def will_plan(self) -> bool:
-        queues = getattr(self.policy, "_queues", None)
-        from lerobot.utils.constants import ACTION
-
-        return queues is None or ACTION not in queues or len(queues[ACTION]) == 0
+        return will_plan(self.policy)
 
     def act(self, observation: dict, env) -> np.ndarray:
         from lerobot.envs.utils import preprocess_observation
@@ -229,7 +227,7 @@ def _state_range(preprocessor) -> tuple[np.ndarray, np.ndarray] | None:
     from lerobot.utils.constants import OBS_STATE
 
     for step in getattr(preprocessor, "steps", []):
-        stats = getattr(step, "_tensor_stats", None) or {}
+        stats = normalizer_stats(step)
         if OBS_STATE in stats and "min" in stats[OBS_STATE] and "max" in stats[OBS_STATE]:
             return stats[OBS_STATE]["min"].cpu().numpy(), stats[OBS_STATE]["max"].cpu().numpy()
     return None

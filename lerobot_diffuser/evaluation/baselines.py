@@ -26,8 +26,9 @@ import time
 import numpy as np
 
 from lerobot_diffuser.data.experts import COLLIDING_MODES, DEFAULT_PROPORTIONS, ExpertConfig, make_expert
-from lerobot_diffuser.evaluation.config import EvaluationError, ExpertBaselineConfig, MPCConfig
-from lerobot_diffuser.feasibility.plan_record import PlanRecord
+from lerobot_diffuser.errors import EvaluationError
+from lerobot_diffuser.evaluation.config import ExpertBaselineConfig, MPCConfig
+from lerobot_diffuser.plan_record import PlanRecord
 
 OSC_GAIN = 0.0125  # metres per step per action unit at steady state (robosuite OSC_POSITION, 20 Hz)
 LAG = 0.5  # fraction of the velocity error closed per step

@@ -16,16 +16,14 @@ from pathlib import Path
 
 from lerobot.envs.configs import EnvConfig
 
-from lerobot_diffuser.cli import UserInputError
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
+from lerobot_diffuser.errors import EvaluationError
+from lerobot_diffuser.evaluation.panel import parse_seed_panel
+from lerobot_diffuser.evaluation.perturbations import parse_perturbation
 
 BUILTIN = "builtin"
 BUILTIN_POLICIES = ("mpc", "expert")
-
-
-class EvaluationError(UserInputError, ValueError):
-    """A mistake in the evaluation's inputs: the message names the input, what was expected and the fix."""
 
 
 @dataclass
@@ -148,9 +146,6 @@ class EvalConfig:
         if self.plot_episodes < 0:
             raise EvaluationError(f"--plot_episodes={self.plot_episodes} must be >= 0.")
         # Parse now so that a typo stops the command before any checkpoint is loaded.
-        from lerobot_diffuser.evaluation.panel import parse_seed_panel
-        from lerobot_diffuser.evaluation.perturbations import parse_perturbation
-
         parse_seed_panel(self.seeds)
         names = [parse_perturbation(p).name for p in self.perturbations]
         if len(set(names)) != len(names) or not names:

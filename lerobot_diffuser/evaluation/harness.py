@@ -5,7 +5,7 @@ The artifact (`--output_dir`), everything needed to rerun or re-report:
     config.json       resolved flags, checkpoints (path, sha256, training dataset), package versions,
                       git commit, perturbations that did not apply (n/a, with the reason)
     seeds.json        the panel
-    episodes.parquet  one row per step (see `TRACE_COLUMNS`), plan-record fields on planning steps
+    episodes.parquet  one row per step (columns: evaluation/trace.py), plan-record fields on planning steps
     metrics.json      per policy x perturbation (evaluation/metrics.py, with 95% intervals)
     failures.json     one label + evidence per failed episode (evaluation/failures.py)
     report.md         tables, postmortem, what each perturbation changed against `none`
@@ -33,9 +33,11 @@ import draccus
 import numpy as np
 
 from lerobot_diffuser.cli import check_config_file, exit_on_user_error, interrupt_on_sigterm
-from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig, EvaluationError
+from lerobot_diffuser.errors import EvaluationError
+from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig
 from lerobot_diffuser.evaluation.panel import SEEDS_FLAG, check_disjoint, describe_panel, parse_seed_panel, raw_seed_spec
 from lerobot_diffuser.evaluation.perturbations import Perturbation, check_applicable, parse_perturbation
+from lerobot_diffuser.evaluation.trace import jsonable, plan_fields, step_row
 
 PARTS = "parts"
 # Flags that do not change what is measured; everything else must match for --resume.
@@ -185,7 +187,7 @@ class Harness:
                 scale = float(perturbation.value) if perturbation.kind == "obstacle_scale" else 1.0
                 observation = unwrapped.change_obstacle(shift_y=shift, scale=scale)
             agent.reset(unwrapped, seed)
-            scene = _jsonable(unwrapped.scene_info()) if hasattr(unwrapped, "scene_info") else None
+            scene = jsonable(unwrapped.scene_info()) if hasattr(unwrapped, "scene_info") else None
             if logger is not None:
                 logger.start_episode(f"{policy}/{perturbation.name}/seed_{seed}", scene)
             limit = self.max_steps or getattr(env.spec, "max_episode_steps", None) or 300
@@ -201,11 +203,11 @@ class Harness:
                 next_observation, reward, terminated, truncated, info = env.step(executed)
                 record = agent.last_plan
                 planned = record is not None or (agent.kind == "lerobot" and may_plan)
-                row = _step_row(policy, perturbation, seed, step, observation, executed, reward, info)
+                row = step_row(policy, perturbation.name, seed, step, observation, executed, reward, info)
                 row["scene"] = json.dumps(scene) if step == 0 and scene else ""
                 row["planned"] = bool(planned)
                 row["plan_latency_ms"] = latency_ms if planned else float("nan")
-                row.update(_plan_fields(record))
+                row.update(plan_fields(record))
                 rows.append(row)
                 if logger is not None:
                     logger.log_step(step, observation, executed, record, latency_ms if planned else None)
@@ -214,8 +216,8 @@ class Harness:
                     break
         except Exception:  # noqa: BLE001  (an episode's failure is data, not the end of the run)
             error = traceback.format_exc()
-            row = _step_row(policy, perturbation, seed, step, {}, None, 0.0, {})
-            row.update(_plan_fields(None), planned=False, plan_latency_ms=float("nan"), scene="", error=error)
+            row = step_row(policy, perturbation.name, seed, step, {}, None, 0.0, {})
+            row.update(plan_fields(None), planned=False, plan_latency_ms=float("nan"), scene="", error=error)
             rows.append(row)
         for row in rows:  # the episode's wall time (reset, policy, env, traces, Rerun): what the benchmark reads
             row["episode_wall_s"] = time.perf_counter() - started
@@ -365,84 +367,6 @@ def _policy_info(agent) -> dict:
         "latency_budget_ms": getattr(agent, "latency_budget_ms", None),
         "state_range": None if state_range is None else [state_range[0].tolist(), state_range[1].tolist()],
     }
-
-
-def _jsonable(value):
-    if isinstance(value, dict):
-        return {k: _jsonable(v) for k, v in value.items()}
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, np.generic):
-        return value.item()
-    return value
-
-
-def _step_row(policy, perturbation, seed, step, observation, action, reward, info) -> dict:
-    collision = info.get("collision")
-    return {
-        "policy": policy,
-        "perturbation": perturbation.name,
-        "seed": int(seed),
-        "step": int(step),
-        "state": np.asarray(observation.get("agent_pos", []), dtype=float).tolist(),
-        "env_state": np.asarray(observation.get("environment_state", []), dtype=float).tolist(),
-        "action": [] if action is None else np.asarray(action, dtype=float).tolist(),
-        "reward": float(reward),
-        "collision": None if collision is None else bool(collision),
-        "success": bool(info.get("is_success", False)),
-        "error": "",
-    }
-
-
-def _plan_fields(record) -> dict:
-    """The plan record's fields for the trace (empty on steps that did not plan)."""
-    empty = {
-        "n_candidates": 0, "chosen_index": -1, "scores": [], "status": "", "over_budget": False, "resamples": 0,
-        "warm_started": False,
-        "filtered": False, "candidate_feasible": [], "candidate_reasons": [], "chosen_verdicts": "[]",
-        "candidate_positions": "[]", "plan_positions": "[]", "plan_env_states": "[]", "timings_ms": "{}",
-        "input_corrections": "{}", "path_disagreement": float("nan"), "score_disagreement": float("nan"),
-    }
-    if record is None:
-        return empty
-    from lerobot_diffuser.viz.rerun_log import candidate_verdicts
-
-    chosen = int(record.chosen_index[0])
-    verdicts = candidate_verdicts(record)
-    states = np.asarray(record.candidate_states[0], dtype=float)
-    position_dims = min(3, record.state_keys[0][1])
-    env_block = None
-    offset = 0
-    for key, dim in record.state_keys:
-        if key.endswith("environment_state"):
-            env_block = (offset, offset + dim)
-        offset += dim
-    return {
-        "n_candidates": int(record.num_candidates),
-        "chosen_index": chosen,
-        "scores": [] if record.scores is None else np.asarray(record.scores[0], dtype=float).tolist(),
-        "status": record.status[0] if record.status else "no_filters",
-        "over_budget": bool(record.over_budget),
-        "resamples": int(record.resamples),
-        "warm_started": bool(record.warm_started),
-        "filtered": bool(record.verdicts and any(record.verdicts[0])),
-        "candidate_feasible": [ok for ok, _ in verdicts],
-        "candidate_reasons": [reason for _, reason in verdicts],
-        "chosen_verdicts": json.dumps(
-            [[v.filter_name, bool(v.feasible), v.reason] for v in (record.verdicts[0][chosen] if record.verdicts else [])]
-        ),
-        "candidate_positions": json.dumps(np.round(states[..., :position_dims], 5).tolist()),
-        "plan_positions": json.dumps(np.round(states[chosen, :, :position_dims], 5).tolist()),
-        "plan_env_states": json.dumps([] if env_block is None else np.round(states[chosen, :, env_block[0]:env_block[1]], 5).tolist()),
-        "timings_ms": json.dumps(record.timings_ms),
-        "input_corrections": json.dumps(getattr(record, "input_corrections", {})),
-        "path_disagreement": _first(getattr(record, "path_disagreement", None)),
-        "score_disagreement": _first(getattr(record, "score_disagreement", None)),
-    }
-
-
-def _first(values) -> float:
-    return float("nan") if values is None else float(np.asarray(values).reshape(-1)[0])
 
 
 def replay(path: Path) -> Path:

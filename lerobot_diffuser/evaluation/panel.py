@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from lerobot_diffuser.evaluation.config import EvaluationError
+from lerobot_diffuser.errors import EvaluationError
 
 SEEDS_FLAG = "seeds"
 NAMED_PANELS = {"test": (1_000_000, 1_000_050), "validation": (2_000_000, 2_000_050)}

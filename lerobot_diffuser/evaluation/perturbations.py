@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lerobot_diffuser.evaluation.config import EvaluationError
+from lerobot_diffuser.errors import EvaluationError
 
 # name -> (value type, meaning of the value); None = takes no value
 KINDS = {

@@ -6,18 +6,19 @@ config.json and episodes.parquet (merging parts/ first after a run) and writes e
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections import Counter
 from pathlib import Path
 
 import numpy as np
 
+from lerobot_diffuser.evaluation.config import FailureRulesConfig
 from lerobot_diffuser.evaluation.failures import EpisodeContext, failed, label_episode
 from lerobot_diffuser.evaluation.metrics import disagreement_metrics, fmt, summarise_group
 from lerobot_diffuser.evaluation.perturbations import parse_perturbation
+from lerobot_diffuser.evaluation.trace import JSON_COLUMNS, glossary
 
-JSON_COLUMNS = ("candidate_positions", "plan_positions", "plan_env_states", "chosen_verdicts", "timings_ms", "scene",
-                "input_corrections")
 
 
 def load_trace(out: Path, merge_parts: bool):
@@ -96,7 +97,9 @@ def finalize(out: Path, merge_parts: bool = True) -> Path:
         by_episode.setdefault((row["policy"], row["perturbation"], int(row["seed"])), []).append(_decode(row))
     summaries = {key: episode_summary(rows) for key, rows in by_episode.items()}
 
-    rules = config["config"].get("failure", {})
+    # The run's thresholds; an artifact written before a threshold existed gets its default.
+    known = {f.name for f in dataclasses.fields(FailureRulesConfig)}
+    rules = FailureRulesConfig(**{k: v for k, v in config["config"].get("failure", {}).items() if k in known})
     failures = []
     for key, summary in summaries.items():
         if not failed(summary):
@@ -109,10 +112,7 @@ def finalize(out: Path, merge_parts: bool = True) -> Path:
             clean_twin_succeeded=bool(twin and not failed(twin)),
             state_range=info.get("state_range"),
             policy_latency_budget_ms=info.get("latency_budget_ms"),
-            latency_budget_ms=rules.get("latency_budget_ms"),
-            tracking_tolerance=rules.get("tracking_tolerance", 0.03),
-            representation_tolerance=rules.get("representation_tolerance", 0.05),
-            data_range_margin=rules.get("data_range_margin", 0.1),
+            rules=rules,
         )
         label, evidence = label_episode(summary, by_episode[key], ctx)
         failures.append({"policy": policy, "perturbation": perturbation, "seed": seed, "label": label,
@@ -212,6 +212,7 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
             example = next(f for f in group if f["label"] == label)
             lines.append(f"  - {label}, e.g. seed {example['seed']}: {example['evidence']}")
     lines.append("\nPlots: `success_collision.png`, `paths.png`.\n")
+    lines += ["\n## Trace columns (`episodes.parquet`)\n", *glossary()]
     return "\n".join(lines) + "\n"
 
 

@@ -21,6 +21,7 @@ from lerobot_diffuser.feasibility.filters import (
     CandidateBatch,
     FeasibilityFilter,
     FilterResult,
+    register_filter,
 )
 from lerobot_diffuser.mujoco_utils import body_subtree_geoms
 
@@ -150,10 +151,15 @@ class MujocoScene:
         return path_closest, first_hit
 
 
+@register_filter
 class Collision(FeasibilityFilter):
     """Rejects candidates whose planned end-effector path brings robot geoms within `margin` of an obstacle."""
 
     name = "collision"
+
+    @classmethod
+    def from_config(cls, config, action_min, action_max, scene=None):
+        return cls(scene, config.collision_position_dims, config.collision_margin) if config.collision else None
 
     def __init__(self, scene: MujocoScene | None = None, position_dims=(0, 1, 2), margin: float = 0.0, max_segment: float = 0.01):
         self.scene = scene

@@ -4,6 +4,11 @@ A filter returns a `FilterResult`: which of the B x N candidates it accepts, by 
 violates it (0 when accepted; used by the least-violating fallback) and a reason per rejection.
 Filters are vectorised over candidates and steps with NumPy (the collision filter, in
 `collision.py`, calls MuJoCo). They compose: `selection.select` runs them in order and ANDs them.
+
+A filter is one class registered with `@register_filter`: its `from_config` builds it from the
+`--policy.feasibility.*` settings (None when they leave it off), and `selection.build_filters` runs
+every registered filter that is on, in registration order. A new filter is that class (and its
+settings in `FeasibilityConfig`).
 """
 
 import abc
@@ -46,6 +51,20 @@ class FeasibilityFilter(abc.ABC):
     def check(self, candidates: CandidateBatch) -> FilterResult:
         """Verdicts for every candidate of the batch."""
 
+    @classmethod
+    def from_config(cls, config, action_min: np.ndarray, action_max: np.ndarray, scene=None) -> "FeasibilityFilter | None":
+        """This filter as `config` (a FeasibilityConfig) sets it, or None when it is off."""
+        return None
+
+
+FILTERS: list[type[FeasibilityFilter]] = []
+
+
+def register_filter(filter_class: type[FeasibilityFilter]) -> type[FeasibilityFilter]:
+    """Add a filter to the ones `selection.build_filters` considers, after those registered before it."""
+    FILTERS.append(filter_class)
+    return filter_class
+
 
 def _box_violation(values: np.ndarray, low: np.ndarray, high: np.ndarray, what: str, dim_names) -> FilterResult:
     """values (B, N, T, D) against [low, high] per dim: worst excess per candidate and where it is."""
@@ -64,10 +83,20 @@ def _box_violation(values: np.ndarray, low: np.ndarray, high: np.ndarray, what: 
     return FilterResult(feasible, np.where(feasible, 0.0, worst), reasons)
 
 
+@register_filter
 class ActionBounds(FeasibilityFilter):
     """Every planned action inside [low, high] per dimension (default: the dataset's min / max)."""
 
     name = "action_bounds"
+
+    @classmethod
+    def from_config(cls, config, action_min, action_max, scene=None):
+        if not config.action_bounds:
+            return None
+        span = action_max - action_min
+        low = np.asarray(config.action_low) if config.action_low is not None else action_min - config.action_bounds_margin * span
+        high = np.asarray(config.action_high) if config.action_high is not None else action_max + config.action_bounds_margin * span
+        return cls(low, high)
 
     def __init__(self, low, high, dim_names=None):
         self.low, self.high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
@@ -77,24 +106,7 @@ class ActionBounds(FeasibilityFilter):
         return _box_violation(candidates.actions, self.low, self.high, "action", self.dim_names)
 
 
-class Workspace(FeasibilityFilter):
-    """Planned end-effector positions (state dims `dims`) inside an axis-aligned box."""
-
-    name = "workspace"
-
-    def __init__(self, low, high, dims=(0, 1, 2)):
-        self.low, self.high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
-        self.dims = list(dims)
-        if not len(self.low) == len(self.high) == len(self.dims):
-            raise ValueError(
-                f"workspace low {list(self.low)}, high {list(self.high)} and dims {self.dims} must have one entry per dim."
-            )
-
-    def check(self, candidates: CandidateBatch) -> FilterResult:
-        names = [f"state[{d}]" for d in self.dims]
-        return _box_violation(candidates.states[..., self.dims], self.low, self.high, "planned position", names)
-
-
+@register_filter
 class RateLimits(FeasibilityFilter):
     """Per-step change limits: of actions, and of planned states (velocity and acceleration).
 
@@ -105,6 +117,13 @@ class RateLimits(FeasibilityFilter):
     """
 
     name = "rate_limits"
+
+    @classmethod
+    def from_config(cls, config, action_min, action_max, scene=None):
+        limits = (config.max_action_delta, config.max_state_velocity, config.max_state_acceleration)
+        if all(limit is None for limit in limits):
+            return None
+        return cls(*limits, config.rate_state_dims)
 
     def __init__(self, max_action_delta=None, max_state_velocity=None, max_state_acceleration=None, state_dims=(0, 1, 2)):
         self.max_action_delta = None if max_action_delta is None else np.asarray(max_action_delta, dtype=np.float64)
@@ -138,3 +157,28 @@ class RateLimits(FeasibilityFilter):
             add(accel - self.max_state_acceleration, lambda b, n, k: f"planned acceleration at step {k} = {accel[b, n, k]:.4g} > {self.max_state_acceleration:.4g} per step^2")
         feasible = violation <= 0
         return FilterResult(feasible, np.where(feasible, 0.0, violation), reasons)
+
+
+@register_filter
+class Workspace(FeasibilityFilter):
+    """Planned end-effector positions (state dims `dims`) inside an axis-aligned box."""
+
+    name = "workspace"
+
+    @classmethod
+    def from_config(cls, config, action_min, action_max, scene=None):
+        if config.workspace_low is None:
+            return None
+        return cls(config.workspace_low, config.workspace_high, config.workspace_dims)
+
+    def __init__(self, low, high, dims=(0, 1, 2)):
+        self.low, self.high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
+        self.dims = list(dims)
+        if not len(self.low) == len(self.high) == len(self.dims):
+            raise ValueError(
+                f"workspace low {list(self.low)}, high {list(self.high)} and dims {self.dims} must have one entry per dim."
+            )
+
+    def check(self, candidates: CandidateBatch) -> FilterResult:
+        names = [f"state[{d}]" for d in self.dims]
+        return _box_violation(candidates.states[..., self.dims], self.low, self.high, "planned position", names)

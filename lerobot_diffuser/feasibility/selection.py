@@ -9,32 +9,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lerobot_diffuser.feasibility.collision import Collision
+from lerobot_diffuser.feasibility import collision  # noqa: F401  (registers the collision filter, after filters.py's)
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
-from lerobot_diffuser.feasibility.filters import (
-    ActionBounds,
-    CandidateBatch,
-    FeasibilityFilter,
-    RateLimits,
-    Workspace,
-)
-from lerobot_diffuser.feasibility.plan_record import CandidateVerdict
+from lerobot_diffuser.feasibility import filters as registry
+from lerobot_diffuser.feasibility.filters import CandidateBatch, FeasibilityFilter
+from lerobot_diffuser.plan_record import CandidateVerdict
 
 
 def build_filters(config: FeasibilityConfig, action_min: np.ndarray, action_max: np.ndarray, scene=None) -> list[FeasibilityFilter]:
-    filters: list[FeasibilityFilter] = []
-    if config.action_bounds:
-        span = action_max - action_min
-        low = np.asarray(config.action_low) if config.action_low is not None else action_min - config.action_bounds_margin * span
-        high = np.asarray(config.action_high) if config.action_high is not None else action_max + config.action_bounds_margin * span
-        filters.append(ActionBounds(low, high))
-    if config.max_action_delta is not None or config.max_state_velocity is not None or config.max_state_acceleration is not None:
-        filters.append(RateLimits(config.max_action_delta, config.max_state_velocity, config.max_state_acceleration, config.rate_state_dims))
-    if config.workspace_low is not None:
-        filters.append(Workspace(config.workspace_low, config.workspace_high, config.workspace_dims))
-    if config.collision:
-        filters.append(Collision(scene, config.collision_position_dims, config.collision_margin))
-    return filters
+    """Every registered filter (`filters.register_filter`) that `config` turns on, in registration order."""
+    built = (filter_class.from_config(config, action_min, action_max, scene) for filter_class in registry.FILTERS)
+    return [f for f in built if f is not None]
 
 
 @dataclass

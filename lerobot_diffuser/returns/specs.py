@@ -27,7 +27,7 @@ import draccus
 import numpy as np
 from lerobot.utils.constants import REWARD, SUCCESS
 
-from lerobot_diffuser.cli import UserInputError
+from lerobot_diffuser.errors import UserInputError
 from lerobot_diffuser.config_checks import check_finite
 
 DEFAULT_COLLISION_KEY = "next.collision"

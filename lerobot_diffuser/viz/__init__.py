@@ -1,5 +1,5 @@
 """Rerun visualisation of rollouts and plan records (`rerun_log`)."""
 
-from lerobot_diffuser.viz.rerun_log import RolloutLogger, candidate_verdicts, log_plan_record
+from lerobot_diffuser.viz.rerun_log import RolloutLogger, log_plan_record
 
-__all__ = ["RolloutLogger", "candidate_verdicts", "log_plan_record"]
+__all__ = ["RolloutLogger", "log_plan_record"]

@@ -22,22 +22,10 @@ from pathlib import Path
 import numpy as np
 import rerun as rr
 
-from lerobot_diffuser.feasibility.plan_record import PlanRecord
+from lerobot_diffuser.plan_record import CHOSEN_COLOUR as CHOSEN
+from lerobot_diffuser.plan_record import PlanRecord
 
-FEASIBLE, REJECTED, UNCHECKED, CHOSEN, EXECUTED = (40, 190, 60), (220, 40, 40), (150, 150, 150), (255, 200, 0), (60, 120, 255)
-
-
-def candidate_verdicts(record: PlanRecord, batch_index: int = 0) -> list[tuple[bool | None, str]]:
-    """Per candidate: (feasible, reason); feasible is None when no filter checked it."""
-    out = []
-    verdicts = record.verdicts[batch_index] if record.verdicts else [[] for _ in range(record.num_candidates)]
-    for candidate in verdicts:
-        if not candidate:
-            out.append((None, "unchecked"))
-            continue
-        rejected = [v for v in candidate if not v.feasible]
-        out.append((not rejected, "; ".join(f"{v.filter_name}: {v.reason}" for v in rejected) or "feasible"))
-    return out
+EXECUTED = (60, 120, 255)
 
 
 def log_plan_record(
@@ -48,8 +36,8 @@ def log_plan_record(
     paths = np.asarray(record.candidate_states[batch_index][..., dims], dtype=np.float32)
     if paths.shape[-1] == 2:  # planar tasks (pusht): draw in the z = 0 plane
         paths = np.concatenate([paths, np.zeros(paths.shape[:-1] + (1,), dtype=np.float32)], axis=-1)
-    verdicts = candidate_verdicts(record, batch_index)
-    colors = [UNCHECKED if ok is None else FEASIBLE if ok else REJECTED for ok, _ in verdicts]
+    verdicts = record.candidate_verdicts(batch_index)
+    colors = record.candidate_colours(batch_index)
     labels = [f"#{n} {reason}" for n, (_, reason) in enumerate(verdicts)]
     rec.log(f"{entity}/candidates", rr.LineStrips3D(list(paths), colors=colors, labels=labels, radii=0.0015))
     chosen = int(record.chosen_index[batch_index])

@@ -21,10 +21,10 @@ from lerobot.policies.utils import populate_queues
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
-from lerobot_diffuser.cli import PolicyFeatureError
+from lerobot_diffuser.errors import PolicyFeatureError
 from lerobot_diffuser.feasibility.collision import MujocoScene
 from lerobot_diffuser.feasibility.filters import CandidateBatch
-from lerobot_diffuser.feasibility.plan_record import PlanRecord, path_disagreement, score_disagreement
+from lerobot_diffuser.plan_record import PlanRecord, path_disagreement, score_disagreement
 from lerobot_diffuser.feasibility.selection import build_filters, select
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.ema import WeightAverage
@@ -112,6 +112,10 @@ class PlannerPolicy(PreTrainedPolicy):
         keys = list(self.config.planned_state_features) + list(self.config.image_features)
         goal_feature = getattr(self.config, "goal_feature", None)
         return keys + ([goal_feature] if goal_feature else [])
+
+    def will_plan(self) -> bool:
+        """Whether the next `select_action` plans (the chunk of the last plan has run)."""
+        return len(self._queues[ACTION]) == 0
 
     def reset(self):
         """Clear observation and action queues; call on `env.reset()`."""

@@ -32,8 +32,9 @@ from collections.abc import Callable
 import torch
 from diffusers.schedulers.scheduling_ddim import DDIMScheduler
 from diffusers.schedulers.scheduling_ddpm import DDPMScheduler
-from lerobot.policies.diffusion.modeling_diffusion import _make_noise_scheduler
 from torch import Tensor
+
+from lerobot_diffuser.compat.lerobot_internals import make_noise_scheduler as _make_noise_scheduler
 
 DenoiseFn = Callable[[Tensor, Tensor, dict[str, Tensor], Tensor], Tensor]
 ValueFn = Callable[[Tensor, Tensor, dict[str, Tensor]], Tensor]

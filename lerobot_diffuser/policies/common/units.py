@@ -4,13 +4,15 @@ LeRobot normalises inputs and unnormalises the executed action in its processor 
 the policy. A planner also plans *states*, and the plan record must hold every candidate in
 physical units, so the policy keeps the stats of the features it plans as buffers (saved in
 model.safetensors, so `lerobot-eval` on a Hub checkpoint has them) and applies LeRobot's own
-normaliser math (`_NormalizationMixin._apply_transform`) rather than re-deriving it.
+normaliser math (`compat.lerobot_internals.normalizer_transform`) rather than re-deriving it.
 """
 
 import torch
 from lerobot.configs import NormalizationMode, PolicyFeature
 from lerobot.processor.normalize_processor import NormalizerProcessorStep
 from torch import Tensor, nn
+
+from lerobot_diffuser.compat.lerobot_internals import normalizer_transform
 
 _STAT_NAMES = ("min", "max", "mean", "std")
 
@@ -53,10 +55,10 @@ class PhysicalUnits(nn.Module):
         return NormalizerProcessorStep(features={key: self.features[key]}, norm_map=norm_map, stats=stats)
 
     def unnormalize(self, key: str, tensor: Tensor) -> Tensor:
-        return self._step(key)._apply_transform(tensor, key, self.features[key].type, inverse=True)
+        return normalizer_transform(self._step(key), tensor, key, self.features[key].type, inverse=True)
 
     def normalize(self, key: str, tensor: Tensor) -> Tensor:
-        return self._step(key)._apply_transform(tensor, key, self.features[key].type, inverse=False)
+        return normalizer_transform(self._step(key), tensor, key, self.features[key].type, inverse=False)
 
     def map_blocks(self, blocks: list[tuple[str, int]], tensor: Tensor, *, inverse: bool) -> Tensor:
         """(Un)normalise a concatenation of features along its last dim, block by block.

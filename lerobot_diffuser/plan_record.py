@@ -1,7 +1,8 @@
-"""The plan record: what every planning step leaves behind (docs/ARCHITECTURE.md, "The plan record").
+"""The plan record: what every planning step leaves behind, the planners' output.
 
-The policy fills one per planning step and keeps the latest as `policy.last_plan`; evaluation and
-the Rerun logging read it. Nothing else keeps this information in another shape.
+The policy fills one per planning step and keeps the latest as `policy.last_plan`; the feasibility
+filters write their verdicts into it, and the evaluation's trace, its failure rules and the Rerun
+logging read it. Nothing else keeps this information in another shape. No framework imports.
 """
 
 from dataclasses import dataclass, field
@@ -16,6 +17,11 @@ class CandidateVerdict:
     filter_name: str
     feasible: bool
     reason: str = ""
+
+
+# RGB of a candidate by its verdict, and of the chosen plan (the Rerun log and the path plots).
+VERDICT_COLOURS = {True: (40, 190, 60), False: (220, 40, 40), None: (150, 150, 150)}
+CHOSEN_COLOUR = (255, 200, 0)
 
 
 @dataclass
@@ -79,6 +85,22 @@ class PlanRecord:
     @property
     def num_candidates(self) -> int:
         return self.candidate_actions.shape[1]
+
+    def candidate_verdicts(self, batch_index: int = 0) -> list[tuple[bool | None, str]]:
+        """Per candidate: (feasible, reason); feasible is None when no filter checked it."""
+        out = []
+        verdicts = self.verdicts[batch_index] if self.verdicts else [[] for _ in range(self.num_candidates)]
+        for candidate in verdicts:
+            if not candidate:
+                out.append((None, "unchecked"))
+                continue
+            rejected = [v for v in candidate if not v.feasible]
+            out.append((not rejected, "; ".join(f"{v.filter_name}: {v.reason}" for v in rejected) or "feasible"))
+        return out
+
+    def candidate_colours(self, batch_index: int = 0) -> list[tuple[int, int, int]]:
+        """Per candidate, the RGB of its verdict: green feasible, red rejected, grey unchecked."""
+        return [VERDICT_COLOURS[ok] for ok, _ in self.candidate_verdicts(batch_index)]
 
 
 def path_disagreement(candidate_states: np.ndarray, position_dims: int) -> np.ndarray | None:

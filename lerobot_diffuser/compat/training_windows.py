@@ -14,12 +14,17 @@ config that defines `delta_indices_for(key, feature)` (our two planners), replac
 window with the one that config asks for (`None`: not windowed, the sample's current frame, as
 LeRobot loads any key without delta timestamps). Every other policy gets LeRobot's result
 unchanged. `lerobot-train` stays the entry point; the dataset, its sampler and its padding masks
-are LeRobot's.
+are LeRobot's. The windows of our planners come back as a `PlannerWindows` (a plain dict with a
+name), which is how `dataset_queries` knows a dataset was loaded for one of our policies.
 """
 
 import functools
 
 from lerobot.datasets import factory
+
+
+class PlannerWindows(dict):
+    """Delta timestamps made for one of our planners (what `resolve_delta_timestamps` returns for them)."""
 
 
 def resolve_delta_timestamps(cfg, ds_meta) -> dict[str, list] | None:
@@ -33,7 +38,7 @@ def resolve_delta_timestamps(cfg, ds_meta) -> dict[str, list] | None:
         indices = per_feature(key, ds_meta.features[key])
         if indices is not None:
             windows[key] = [i / ds_meta.fps for i in indices]
-    return windows or None
+    return PlannerWindows(windows) if windows else None
 
 
 _lerobot_resolve_delta_timestamps = getattr(
@@ -43,7 +48,7 @@ functools.update_wrapper(resolve_delta_timestamps, _lerobot_resolve_delta_timest
 
 
 def install() -> None:
-    """Idempotent; run on import of `lerobot_diffuser`, before `lerobot-train` builds its dataset."""
+    """Idempotent; run on import of `lerobot_diffuser` (`compat.install`), before `lerobot-train` builds its dataset."""
     import lerobot.datasets
 
     factory.resolve_delta_timestamps = resolve_delta_timestamps
