@@ -9,7 +9,8 @@ the obstacle, the safe paths go over or around it. A short version of the full l
 4. `lerobot-diffuser-eval`: the three next to the `mpc` and `expert` baselines on a few held-out
    seeds, unperturbed and with observation noise, with a Rerun recording of every rollout and plan.
 
-Everything goes under `outputs/demo/` (or --output_dir), with each command's log. The sizes fit
+Everything goes under `outputs/demo/` (or --output_dir). Each step's own output, progress bars
+included, reaches the terminal and its log file (the log's path is printed when a step fails). The sizes fit
 a 2-core CPU in minutes: the point is the pipeline, not the score (a few hundred training steps
 do not make a good planner).
 
@@ -29,11 +30,20 @@ TASK = ["--env.type=robosuite", "--env.task=ObstacleReach"]
 
 
 def run(command: list[str], log: Path) -> None:
+    """Run one step with its own output (progress bars included) on the terminal and in `log`."""
     print(f"$ {' '.join([Path(command[0]).name, *command[1:]])}", flush=True)
-    with log.open("w") as f:
-        result = subprocess.run(command, stdout=f, stderr=subprocess.STDOUT, env={**os.environ, "HF_HUB_OFFLINE": "1"})
-    if result.returncode != 0:
-        raise SystemExit(f"demo step failed ({Path(command[0]).name} exited {result.returncode}); log: {log}\n{log.read_text()[-3000:]}")
+    terminal = sys.stdout.buffer
+    with log.open("wb") as f, subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env={**os.environ, "HF_HUB_OFFLINE": "1"}
+    ) as process:
+        # Raw bytes as they come, so that tqdm's carriage returns redraw its bar in place.
+        while chunk := os.read(process.stdout.fileno(), 4096):
+            terminal.write(chunk)
+            terminal.flush()
+            f.write(chunk)
+        returncode = process.wait()
+    if returncode != 0:
+        raise SystemExit(f"demo step failed ({Path(command[0]).name} exited {returncode}); its whole log: {log}")
 
 
 SMALL_PLANNER = ["--policy.down_dims=[32,64]", "--policy.horizon=8", "--policy.n_action_steps=4",

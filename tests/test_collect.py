@@ -10,7 +10,8 @@ import pytest
 from cli_helpers import eval_args, run_cli, train_args
 
 from lerobot_diffuser.data.collect import CollectConfig, CollectionError, collect
-from lerobot_diffuser.data.experts import DEFAULT_PROPORTIONS, ExpertConfig, make_expert
+from lerobot_diffuser.data.experts import ExpertConfig, make_expert
+from lerobot_diffuser.envs.tasks import get_task
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 
 REPO_ID = "local/obstacle_reach"
@@ -68,7 +69,7 @@ def test_collection_is_a_lerobot_dataset(obstacle_reach_dataset):
         assert np.stack(episode["next.collision"]).sum() == record["n_collisions"]
         assert np.stack(episode["next.success"]).ravel()[-1] == record["success"]
         assert np.stack(episode["next.reward"]).sum() == pytest.approx(record["return"], abs=1e-4)
-        assert record["mode"] in DEFAULT_PROPORTIONS["ObstacleReach"]
+        assert record["mode"] in get_task("ObstacleReach").default_proportions
 
     card = (obstacle_reach_dataset / "README.md").read_text()
     assert card.startswith("---") and "license: apache-2.0" in card and "- LeRobot" in card
@@ -185,7 +186,7 @@ def test_modes_follow_the_documented_proportions(task):
     expert = make_expert(task, ExpertConfig())
     rng = np.random.default_rng(0)
     draws = [expert.reset(scene, rng) for _ in range(4000)]
-    for mode, proportion in DEFAULT_PROPORTIONS[task].items():
+    for mode, proportion in get_task(task).default_proportions.items():
         assert abs(draws.count(mode) / len(draws) - proportion) < 0.025, mode
 
 

@@ -48,12 +48,10 @@ from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 from lerobot_diffuser.errors import UserInputError
 from lerobot_diffuser.envs.spec import (
     ACTION_NAMES,
-    ENV_STATE_NAMES,
     STATE_NAMES,
-    TASK_DESCRIPTIONS,
 )
+from lerobot_diffuser.envs.tasks import get_task
 
-COLLISION_MEANING = {"ObstacleReach": "robot-obstacle contact", "Lift": "robot-table contact"}
 # Flags that do not change what is collected; everything else must match to --resume.
 _RUN_ONLY_FLAGS = {"episodes", "overwrite", "resume", "push_to_hub", "private", "root", "image_writer_threads"}
 RECOLLECT = "Collect it again with the same flags and --overwrite=true."
@@ -137,7 +135,7 @@ def dataset_features(env_cfg: RobosuiteEnvConfig, use_videos: bool) -> dict:
                 "names": ["height", "width", "channels"],
             }
     features[OBS_STATE] = {"dtype": "float32", "shape": (len(STATE_NAMES),), "names": list(STATE_NAMES)}
-    env_names = ENV_STATE_NAMES[env_cfg.task]
+    env_names = get_task(env_cfg.task).env_state_names
     features[OBS_ENV_STATE] = {"dtype": "float32", "shape": (len(env_names),), "names": list(env_names)}
     act_names = ACTION_NAMES[env_cfg.controller]
     features[ACTION] = {"dtype": "float32", "shape": (len(act_names),), "names": list(act_names)}
@@ -149,11 +147,11 @@ def dataset_features(env_cfg: RobosuiteEnvConfig, use_videos: bool) -> dict:
 def _feature_meanings(task: str) -> dict[str, str]:
     return {
         OBS_STATE: "grip-site position (m), quaternion (x, y, z, w; hemisphere of the home pose), finger opening (m)",
-        OBS_ENV_STATE: ", ".join(ENV_STATE_NAMES[task]) + " (m, world frame)",
+        OBS_ENV_STATE: ", ".join(get_task(task).env_state_names) + " (m, world frame)",
         "next.reward": "reward after this frame's action (see below)",
         "next.done": "episode ends after this frame's action",
         "next.success": "success check holds after this frame's action",
-        "next.collision": f"{COLLISION_MEANING[task]} during this frame's action",
+        "next.collision": f"{get_task(task).collision_meaning} during this frame's action",
     }
 
 
@@ -183,12 +181,12 @@ def collection_record(cfg: CollectConfig, features: dict) -> dict:
         "tool": "lerobot-diffuser-collect",
         "settings": settings,
         "task": cfg.env.task,
-        "task_description": TASK_DESCRIPTIONS[cfg.env.task],
+        "task_description": get_task(cfg.env.task).description,
         "env": settings["env"],
         "seed": cfg.seed,
         "expert": {"noise_std": cfg.expert.noise_std, "proportions": cfg.expert.resolved_proportions(cfg.env.task)},
         "reward": cfg.env.task_reward_weights,
-        "collision_meaning": COLLISION_MEANING[cfg.env.task],
+        "collision_meaning": get_task(cfg.env.task).collision_meaning,
         "features": {k: {**v, "shape": list(v["shape"])} for k, v in features.items()},
         "feature_meanings": _feature_meanings(cfg.env.task),
         "command": reproduce_command(cfg),

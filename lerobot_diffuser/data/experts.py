@@ -36,14 +36,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lerobot_diffuser.config_checks import check_finite
+from lerobot_diffuser.envs.tasks import get_task
 
 OSC_UNIT = 0.05  # metres of OSC goal offset per unit of action (robosuite's default output_max)
 GRIPPER_OPEN, GRIPPER_CLOSED = -1.0, 1.0
 
-OBSTACLE_REACH_PROPORTIONS = {"over": 0.30, "around_left": 0.20, "around_right": 0.20, "direct": 0.15, "graze": 0.15}
-LIFT_PROPORTIONS = {"above": 0.34, "near_side": 0.33, "far_side": 0.33}
-DEFAULT_PROPORTIONS = {"ObstacleReach": OBSTACLE_REACH_PROPORTIONS, "Lift": LIFT_PROPORTIONS}
-COLLIDING_MODES = {"direct", "graze"}
 
 # Half-extent of the Panda hand along y (finger axis) and depth of the fingertips below the grip
 # site, measured from robosuite's collision geoms; the waypoints keep clear of the obstacle by these.
@@ -62,7 +59,7 @@ class ExpertConfig:
     proportions: dict[str, float] | None = None
 
     def resolved_proportions(self, task: str) -> dict[str, float]:
-        defaults = DEFAULT_PROPORTIONS[task]
+        defaults = get_task(task).default_proportions
         props = dict(defaults if self.proportions is None else self.proportions)
         unknown = sorted(set(props) - set(defaults))
         if unknown:
@@ -220,10 +217,6 @@ class LiftExpert(ScriptedExpert):
         return self._command(pos, self._lift_goal, GRIPPER_CLOSED)
 
 
-EXPERTS = {"ObstacleReach": ObstacleReachExpert, "Lift": LiftExpert}
-
-
 def make_expert(task: str, config: ExpertConfig, action_dim: int = 4) -> ScriptedExpert:
-    if task not in EXPERTS:
-        raise ValueError(f"no scripted expert for task {task!r}; available: {sorted(EXPERTS)}.")
-    return EXPERTS[task](config, action_dim=action_dim)
+    """The scripted expert of a registered task (envs/tasks.py)."""
+    return get_task(task).make_expert(config, action_dim)

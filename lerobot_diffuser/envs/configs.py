@@ -19,12 +19,12 @@ from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_IMAGES, OBS_STATE
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.envs.spec import (
     ACTION_NAMES,
-    ENV_STATE_NAMES,
     OBS_TYPES,
     RENDER_QUALITIES,
     STATE_NAMES,
     TASKS,
 )
+from lerobot_diffuser.envs.tasks import get_task
 
 GYM_NAMESPACE = "lerobot_diffuser"
 
@@ -87,7 +87,7 @@ class RobosuiteEnvConfig(EnvConfig):
         self.features = {
             ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(len(ACTION_NAMES[self.controller]),)),
             "agent_pos": PolicyFeature(type=FeatureType.STATE, shape=(len(STATE_NAMES),)),
-            "environment_state": PolicyFeature(type=FeatureType.ENV, shape=(len(ENV_STATE_NAMES[self.task]),)),
+            "environment_state": PolicyFeature(type=FeatureType.ENV, shape=(len(get_task(self.task).env_state_names),)),
         }
         self.features_map = {ACTION: ACTION, "agent_pos": OBS_STATE, "environment_state": OBS_ENV_STATE}
         if self.obs_type == "pixels_agent_pos":

@@ -34,18 +34,15 @@ from gymnasium import spaces
 from robosuite.controllers import load_composite_controller_config
 
 from lerobot_diffuser.envs.camera import CameraRenderer, use_robot_collision_meshes
-from lerobot_diffuser.envs.contacts import LiftWithContacts
-from lerobot_diffuser.envs.obstacle_reach import ObstacleReach
 from lerobot_diffuser.envs.reward import TaskReward
 from lerobot_diffuser.envs.spec import (
     ACTION_NAMES,
-    ENV_STATE_NAMES,
     OBS_TYPES,
     RENDER_QUALITIES,
     STATE_NAMES,
-    TASK_DESCRIPTIONS,
     TASKS,
 )
+from lerobot_diffuser.envs.tasks import get_task
 
 # Home grip-site orientation of robosuite's Panda (x, y, z, w): the reference hemisphere.
 _HOME_QUAT = np.array([0.7071, 0.7071, 0.0, 0.0])
@@ -117,7 +114,8 @@ class RobosuiteGymEnv(gym.Env):
                 "small; use at least 8x8 (default 84x84)."
             )
         self.task = task
-        self.task_description = TASK_DESCRIPTIONS[task]
+        self._task = get_task(task)
+        self.task_description = self._task.description
         self.obs_type = obs_type
         self.camera_names = [c.strip() for c in camera_name.split(",") if c.strip()]
         if obs_type == "pixels_agent_pos" and not self.camera_names:
@@ -144,10 +142,7 @@ class RobosuiteGymEnv(gym.Env):
         # (Lift's cube size, uniform in [0.020, 0.022] m): a fixed seed makes every process build
         # the same scene, so a seed means the same episode everywhere, not just in this process.
         with _global_numpy_seed(0):
-            if task == "ObstacleReach":
-                self._env = ObstacleReach(task_reward=self.task_reward, distractor=distractor, **kwargs)
-            else:
-                self._env = LiftWithContacts(reward_shaping=False, **kwargs)
+            self._env = self._task.make_robosuite_env(self.task_reward, distractor, **kwargs)
         sim = self._env.sim
         robot = self._env.robots[0]
         model = sim.model._model
@@ -171,7 +166,7 @@ class RobosuiteGymEnv(gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(action_dim,), dtype=np.float32)
         obs_spaces = {
             "agent_pos": spaces.Box(-np.inf, np.inf, shape=(len(STATE_NAMES),), dtype=np.float32),
-            "environment_state": spaces.Box(-np.inf, np.inf, shape=(len(ENV_STATE_NAMES[task]),), dtype=np.float32),
+            "environment_state": spaces.Box(-np.inf, np.inf, shape=(len(self._task.env_state_names),), dtype=np.float32),
         }
         if obs_type == "pixels_agent_pos":
             image = spaces.Box(0, 255, shape=(observation_height, observation_width, 3), dtype=np.uint8)
@@ -184,7 +179,7 @@ class RobosuiteGymEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        if isinstance(self._env, ObstacleReach):
+        if hasattr(self._env, "set_layout_rng"):  # a task that lays out its scene from the episode's seed
             self._env.set_layout_rng(np.random.default_rng(self.np_random.integers(2**63)))
         with _global_numpy_seed(int(self.np_random.integers(2**32))):
             raw = self._env.reset()
@@ -228,12 +223,7 @@ class RobosuiteGymEnv(gym.Env):
             quat = -quat
         fingers = raw["robot0_gripper_qpos"]
         state = np.concatenate([raw["robot0_eef_pos"], quat, [fingers[0] - fingers[1]]]).astype(np.float32)
-        if self.task == "Lift":
-            cube_quat = np.asarray(raw["cube_quat"], dtype=np.float64)
-            cube_quat = -cube_quat if cube_quat[3] < 0 else cube_quat
-            env_state = np.concatenate([raw["cube_pos"], cube_quat])
-        else:
-            env_state = np.concatenate([raw["target_pos"], raw["obstacle_pos"]])
+        env_state = self._task.environment_state(raw)
         obs = {"agent_pos": state, "environment_state": env_state.astype(np.float32)}
         self._frames = {}
         if self.obs_type == "pixels_agent_pos":
@@ -248,20 +238,13 @@ class RobosuiteGymEnv(gym.Env):
 
     def scene_info(self) -> dict[str, np.ndarray]:
         """Privileged geometry for scripted experts (never part of what a policy observes)."""
-        if isinstance(self._env, ObstacleReach):
-            return dict(self._env.scene_info())
-        cube_body = self._env.cube_body_id
-        return {
-            "cube_pos": np.array(self._env.sim.data.body_xpos[cube_body]),
-            "cube_half_size": np.array(self._env.cube.size),
-            "table_height": np.array(self._env.model.mujoco_arena.table_offset[2]),
-        }
+        return self._task.scene_info(self._env)
 
     def change_obstacle(self, shift_y: float = 0.0, scale: float = 1.0) -> dict:
-        """ObstacleReach only: move / enlarge the obstacle now (an evaluation perturbation); returns the
-        new observation, which shows the moved obstacle."""
-        if not isinstance(self._env, ObstacleReach):
-            raise ValueError(f"change_obstacle needs the ObstacleReach task; this env is {self.task}.")
+        """Move / enlarge the obstacle now (an evaluation perturbation, for tasks that support it);
+        returns the new observation, which shows the moved obstacle."""
+        if not hasattr(self._env, "change_obstacle"):
+            raise ValueError(f"change_obstacle needs a task with an obstacle (ObstacleReach); this env is {self.task}.")
         self._env.change_obstacle(shift_y, scale)
         return self._observation(self._env._get_observations(force_update=True))
 

@@ -25,7 +25,8 @@ import time
 
 import numpy as np
 
-from lerobot_diffuser.data.experts import COLLIDING_MODES, DEFAULT_PROPORTIONS, ExpertConfig, make_expert
+from lerobot_diffuser.data.experts import ExpertConfig
+from lerobot_diffuser.envs.tasks import TASKS, get_task
 from lerobot_diffuser.errors import EvaluationError
 from lerobot_diffuser.evaluation.config import ExpertBaselineConfig, MPCConfig
 from lerobot_diffuser.plan_record import PlanRecord
@@ -56,9 +57,10 @@ class MPCAgent:
     kind = "mpc"
 
     def __init__(self, config: MPCConfig, env_task: str | None):
-        if env_task != "ObstacleReach":
+        if env_task not in TASKS or not get_task(env_task).has_mpc_model:
+            modelled = ", ".join(name for name, t in sorted(TASKS.items()) if t.has_mpc_model)
             raise EvaluationError(
-                f"--policies: mpc: builtin has a model of ObstacleReach only; the env task is {env_task!r}. "
+                f"--policies: mpc: builtin has a model of {modelled} only; the env task is {env_task!r}. "
                 "Drop mpc from --policies for this env."
             )
         if config.elites > config.samples or config.horizon < 1 or config.execute_steps < 1:
@@ -161,15 +163,16 @@ class ExpertAgent:
     kind = "expert"
 
     def __init__(self, config: ExpertBaselineConfig, env_task: str | None, action_dim: int):
-        if env_task not in DEFAULT_PROPORTIONS:
+        if env_task not in TASKS:
             raise EvaluationError(
                 f"--policies: expert: builtin needs a robosuite task with a scripted expert "
-                f"({', '.join(DEFAULT_PROPORTIONS)}); the env task is {env_task!r}."
+                f"({', '.join(sorted(TASKS))}); the env task is {env_task!r}."
             )
+        task = get_task(env_task)
         proportions = config.proportions
         if proportions is None:
-            proportions = {m: p for m, p in DEFAULT_PROPORTIONS[env_task].items() if m not in COLLIDING_MODES}
-        self.expert = make_expert(env_task, ExpertConfig(noise_std=config.noise_std, proportions=proportions), action_dim)
+            proportions = {m: p for m, p in task.default_proportions.items() if m not in task.colliding_modes}
+        self.expert = task.make_expert(ExpertConfig(noise_std=config.noise_std, proportions=proportions), action_dim)
         self.last_plan = None
         self.n_action_steps = None
         self.has_camera = False

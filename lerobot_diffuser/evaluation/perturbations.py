@@ -116,8 +116,13 @@ def check_applicable(perturbation: Perturbation, agent_kind: str, env_task: str 
                      policy_fields: set[str]) -> str | None:
     """None if `perturbation` applies to this policy and env; otherwise the reason it is n/a."""
     kind = perturbation.kind
-    if kind in SCENE_PERTURBATIONS and env_task != "ObstacleReach":
-        return f"{kind} changes ObstacleReach's scene; the env is {env_task or 'not a robosuite task'}"
+    if kind in SCENE_PERTURBATIONS:
+        from lerobot_diffuser.envs.tasks import TASKS
+
+        supported = TASKS[env_task].scene_perturbations if env_task in TASKS else ()
+        if kind not in supported:
+            able = ", ".join(name for name, task in sorted(TASKS.items()) if kind in task.scene_perturbations)
+            return f"{kind} changes the scene of {able}; the env is {env_task or 'not a robosuite task'}"
     if kind == "distractor" and not has_camera:
         return "the distractor is visible to cameras only and this policy observes no camera"
     if kind in POLICY_CONFIG_FIELDS:

@@ -28,12 +28,10 @@ class DecisionDiffuserConfig(PlannerConfig):
             "observation.episode_return": the return of the frame's whole episode, as written by
             `lerobot-diffuser-label-returns`, normalised there to [0, 1] with 1.0 = the best episode;
             "observation.return_to_go" is the discounted return-to-go, the paper's label). The
-            default asks for a condition the data shows from any state of a good episode: on the
-            ObstacleReach collection (composite reward, time penalty 0.01) no episode starts with a
-            normalised return-to-go of 0.95 or more, while 44% start with an episode return that
-            high; closed-loop runs at this project's 1000-step budget did not separate the two
-            (README, Results). It is a condition, not an observation: it is not normalised again and
-            is not read from the environment.
+            default asks for a condition the data shows from any state of a good episode: under a
+            time penalty the return-to-go of a good episode is high only near its end, its episode
+            return at every step (the measurements: docs/RESULTS.md). It is a condition, not an
+            observation: it is not normalised again and is not read from the environment.
         target_return: the return asked for at inference, in return_key's units (default 1.0).
         condition_dropout: probability of dropping the return condition in training, which teaches
             the unconditional model used by classifier-free guidance (paper: 0.25).
@@ -42,24 +40,20 @@ class DecisionDiffuserConfig(PlannerConfig):
         sampling_temperature: scales the initial and injected noise (paper: 0.5).
         ddim_eta / num_inference_steps: DD's own defaults 1.0 and 5 (Diffuser's: 0 and 10). The
             paper's low temperature scales DDPM's noise at every step; with eta = 0 DDIM injects
-            none, so 0.5 scaled only the initial noise, which on a two-mode problem with the exact
-            denoiser *doubled* the samples left between the modes (0.031 -> 0.059 at 10 steps)
-            instead of concentrating them; eta = 1 injects DDPM's posterior noise at every step, which
-            the temperature scales: at 20 steps that concentrates the samples on the modes (mean
-            distance to the mode 0.058 -> 0.043); at 5 it does not (0.12 -> 0.20). Steps: on ObstacleReach's validation panel (4000-step checkpoint,
-            50 seeds) 5, 10 and 20 steps gave 68% / 26%, 70% / 28% and 66% / 28% success / collisions,
-            and the plans' roughness offline was the same from 4 to 20 steps (README, Results). Every
-            step runs the U-Net on two rows (guidance), so 5 steps cost about Diffusion Policy's 10.
+            none, so a temperature below 1 would scale only the initial noise, which leaves more
+            samples between the modes of a multimodal distribution, not fewer; eta = 1 injects
+            DDPM's posterior noise at every step, which the temperature scales. The number of steps
+            and the temperature were chosen in the closed loop on the validation panel
+            (docs/RESULTS.md). Every step runs the U-Net on two rows (guidance), so 5 steps cost
+            about Diffusion Policy's 10.
         return_spec / return_discount / return_normalisation: recorded from the labelled dataset's
             `meta/returns.json` at training time, so that a checkpoint says what `target_return` means.
 
     Diffusion:
         prediction_type: "sample" (default: the U-Net predicts the clean states, as Diffuser's does)
-            or "epsilon" (the noise, as Ajay et al.). Measured on ObstacleReach at the same 1000-step
-            budget: the epsilon model's plans were 20x further from the data's futures (mean squared
-            error 0.155 against 0.0077, normalised units) and far rougher (mean squared second
-            difference 0.23 against 0.0099); an epsilon model needs many more steps to learn the
-            low-noise end, which is what a plan's last reverse steps use.
+            or "epsilon" (the noise, as Ajay et al.). An epsilon model needs many more training
+            steps to learn the low-noise end, which is what a plan's last reverse steps use; at this
+            project's budgets its plans were far from the data's futures (docs/RESULTS.md).
         ema_decay / ema_start_step: the weight average that plans, as in `DiffuserConfig` (defaults
             0.995 and 2000, the paper's code).
 
@@ -105,7 +99,7 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     # DDIM stochasticity; 1 = DDPM's noise at every step, which sampling_temperature scales as the paper's sampler does (default 1.0).
     ddim_eta: float = 1.0
-    # Reverse steps at planning time; 5 matched 10 and 20 in the closed loop at half to a quarter of the time (default 5).
+    # Reverse steps at planning time, chosen in the closed loop on the validation panel (default 5).
     num_inference_steps: int | None = 5
 
     def __post_init__(self):

@@ -5,7 +5,7 @@ from lerobot.configs import PreTrainedConfig
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 
 
-# Candidates drawn and ranked by the value head when one is trained (measured: README, Results).
+# Candidates drawn and ranked by the value head when one is trained (chosen on the validation panel: docs/RESULTS.md).
 RANKED_CANDIDATES = 16
 
 
@@ -57,10 +57,8 @@ class DiffuserConfig(PlannerConfig):
             inpainting and guidance still apply, and the plan record's `warm_started` marks these
             plans. The first plan after reset() is cold. Default None: on wherever the schedule
             leaves reverse steps below warm_start_timestep (the default 10 DDIM steps do), off
-            otherwise (e.g. 2 steps). Measured on ObstacleReach's validation panel (1000-step
-            checkpoint): 16 ranked candidates warm-started 76% success / 16% collisions against 78% /
-            16% cold, one candidate 64% / 36% against 66% / 36%, at about a third of the planning
-            time (README, Results).
+            otherwise (e.g. 2 steps). Chosen on the validation panel, where it kept the cold plans'
+            outcome at about a third of the planning time (docs/RESULTS.md).
         warm_start_timestep: the training timestep a warm start re-noises to; the reverse steps are
             the schedule's at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10
             steps over 100; Ajay et al. warm-start with 20 of 100).
@@ -105,9 +103,8 @@ class DiffuserConfig(PlannerConfig):
             min-max normalised to [0, 1], J = (R - raw_min) / (raw_max - raw_min), so grad R =
             span * grad J and each ascent step is x += guide_scale * span * var * grad J, with span =
             raw_max - raw_min from `value_normalisation` (1 when the dataset's labelling is unknown,
-            i.e. guide_scale is then in units of J). Default 0 (unguided): the former default 0.1,
-            in J units with a one-train-step variance, moved plans by ~1e-5 of their spread, so off
-            is what the measured defaults did; pass 0.1 for the paper's guidance.
+            i.e. guide_scale is then in units of the label's own normalisation). Default 0
+            (unguided); pass 0.1 for the paper's guidance.
         n_guide_steps: gradient steps per reverse step (paper default 2).
         t_stopgrad: no guidance on the last t_stopgrad *sampling* steps (default 2: the reference's
             t < 2 of its 20 DDPM steps, each of which is one training step).
@@ -118,9 +115,8 @@ class DiffuserConfig(PlannerConfig):
             guide_scale as above.
         num_candidates: plans drawn per planning step in one batch; ranked by the value head when
             trained, otherwise candidate 0 runs. Default None: 16 when the value head is trained (the
-            reference ranks 64), else 1. Measured on ObstacleReach's validation panel (1000-step
-            checkpoint, unguided): 16 ranked candidates 78% success / 16% collisions against one
-            candidate's 66% / 36%, for about 2.5x the planning time (README, Results).
+            reference ranks 64), else 1. Chosen on the validation panel, where ranking cut
+            collisions at about 2.5x the planning time (docs/RESULTS.md).
 
     Feasibility (`--policy.feasibility.*`, see lerobot_diffuser/feasibility/config.py): explicit
         checks (action bounds, rate limits, workspace, collision, latency budget) that decide which

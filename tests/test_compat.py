@@ -1,0 +1,150 @@
+"""The plugin is a guest: the LeRobot and draccus internals it relies on are pinned here (a LeRobot
+upgrade fails in this file first), and installing it changes nothing for LeRobot's own policies and
+commands."""
+
+import inspect
+import os
+import subprocess
+import sys
+import textwrap
+
+import pytest
+from cli_helpers import BIN
+
+from lerobot_diffuser import compat
+from lerobot_diffuser.compat import dataset_queries, draccus_errors, lerobot_internals, training_windows
+
+
+def _parameters(function) -> list[tuple[str, str]]:
+    return [(name, p.kind.name) for name, p in inspect.signature(function).parameters.items()]
+
+
+def test_the_pinned_lerobot_is_installed():
+    assert compat.installed_lerobot_version() == compat.LEROBOT_VERSION
+
+
+def test_the_internals_we_rely_on_keep_their_signatures():
+    from lerobot.datasets.dataset_reader import DatasetReader
+    from lerobot.processor.normalize_processor import NormalizerProcessorStep
+
+    positional = "POSITIONAL_OR_KEYWORD"
+    expected = {
+        lerobot_internals.make_noise_scheduler: [("name", positional), ("kwargs", "VAR_KEYWORD")],
+        NormalizerProcessorStep._apply_transform: [
+            ("self", positional), ("tensor", positional), ("key", positional), ("feature_type", positional),
+            ("inverse", "KEYWORD_ONLY"),
+        ],
+        dataset_queries._lerobot_reader_init: [
+            ("self", positional), ("meta", positional), ("root", positional), ("episodes", positional),
+            ("tolerance_s", positional), ("video_backend", positional), ("delta_timestamps", positional),
+            ("image_transforms", positional), ("return_uint8", positional), ("depth_output_unit", positional),
+        ],
+        DatasetReader._query_hf_dataset: [("self", positional), ("query_indices", positional)],
+        training_windows._lerobot_resolve_delta_timestamps: [("cfg", positional), ("ds_meta", positional)],
+        draccus_errors._draccus_decode_dataclass: [("cls", positional), ("d", positional), ("path", positional)],
+        draccus_errors._draccus_decode_choice_class: [("cls", positional), ("raw_value", positional), ("path", positional)],
+        draccus_errors._draccus_parse_known_args: [
+            ("self", positional), ("args", positional), ("namespace", positional), ("is_parse_args", "KEYWORD_ONLY"),
+        ],
+        draccus_errors._draccus_class_source: [("some_dataclass", positional)],
+    }
+    for function, parameters in expected.items():
+        assert _parameters(function) == parameters, function.__qualname__
+    # The private attributes read, and the reader's attributes the one-column query uses.
+    assert "_tensor_stats" in {f.name for f in __import__("dataclasses").fields(NormalizerProcessorStep)}
+    source = inspect.getsource(DatasetReader)
+    for attribute in ("self.hf_dataset", "self._meta", "self._absolute_to_relative_idx"):
+        assert attribute in source, attribute
+
+
+def test_importing_the_package_changes_only_what_it_scopes():
+    """LeRobot's functions are wrapped, never replaced for everyone: the wrappers hand every other
+    caller to LeRobot's own code."""
+    from draccus.parsers import decoding
+    from lerobot.datasets import factory
+
+    assert factory.resolve_delta_timestamps.__wrapped__ is training_windows._lerobot_resolve_delta_timestamps
+    from lerobot.datasets.dataset_reader import DatasetReader
+
+    assert DatasetReader.__init__.__wrapped__ is dataset_queries._lerobot_reader_init
+    assert "_query_hf_dataset" not in vars(DatasetReader) or DatasetReader._query_hf_dataset is dataset_queries._lerobot_query_hf_dataset
+    assert decoding.decode_dataclass is draccus_errors._decode_dataclass
+
+
+def test_a_user_input_error_in_a_lerobot_command_exits_2_through_normal_interpreter_exit(tmp_path):
+    """No os._exit: finally blocks and atexit handlers (a robot's disconnect, a logger's flush) run."""
+    script = textwrap.dedent("""
+        import atexit, sys
+        import lerobot_diffuser
+        from lerobot_diffuser.errors import PolicyFeatureError
+        atexit.register(lambda: print("atexit ran", flush=True))
+        try:
+            raise PolicyFeatureError("the dataset has no observation.state")
+        finally:
+            print("finally ran", flush=True)
+    """)
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 2, result.stderr[-2000:]
+    assert result.stdout.split() == ["finally", "ran", "atexit", "ran"]
+    assert result.stderr.strip().splitlines()[-1] == "error: the dataset has no observation.state"
+    assert "Traceback" not in result.stderr
+
+
+# LeRobot's lerobot-train without our package: its plugin discovery does not see our distribution.
+WITHOUT_PLUGIN = textwrap.dedent("""
+    import importlib.metadata as metadata
+    import sys
+    _distributions = metadata.distributions
+    metadata.distributions = lambda **kw: [
+        d for d in _distributions(**kw) if (d.metadata.get("Name") or "") != "lerobot_policy_diffuser"
+    ]
+    from lerobot.scripts.lerobot_train import main
+    sys.argv = ["lerobot-train", *sys.argv[1:]]
+    try:
+        main()
+    finally:
+        assert "lerobot_diffuser" not in sys.modules, "the plugin was imported"
+""")
+
+
+def _lerobot_train(with_plugin: bool, *args: str) -> subprocess.CompletedProcess:
+    command = [str(BIN / "lerobot-train")] if with_plugin else [sys.executable, "-c", WITHOUT_PLUGIN]
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "WANDB_MODE": "disabled"}
+    env.pop(dataset_queries.OPT_IN, None)
+    return subprocess.run([*command, *args], capture_output=True, text=True, timeout=600, env=env)
+
+
+def _diffusion_args(dataset, out) -> list[str]:
+    return [
+        "--policy.type=diffusion", "--dataset.repo_id=local/pusht_scripted", f"--dataset.root={dataset}",
+        "--policy.push_to_hub=false", "--policy.device=cpu", "--policy.down_dims=[16,32]", "--policy.horizon=8",
+        "--policy.n_action_steps=4", "--policy.diffusion_step_embed_dim=16", "--steps=3", "--batch_size=4",
+        "--num_workers=0", "--save_freq=3", "--log_freq=1", "--wandb.enable=false", "--seed=3", f"--output_dir={out}",
+    ]
+
+
+def test_lerobots_diffusion_policy_trains_the_same_with_and_without_the_plugin(pusht_state_dataset, tmp_path):
+    from safetensors.torch import load_file
+
+    weights = {}
+    for with_plugin in (True, False):
+        out = tmp_path / f"plugin_{with_plugin}"
+        result = _lerobot_train(with_plugin, *_diffusion_args(pusht_state_dataset, out))
+        assert result.returncode == 0, result.stderr[-3000:]
+        weights[with_plugin] = load_file(out / "checkpoints" / "last" / "pretrained_model" / "model.safetensors")
+    assert weights[True].keys() == weights[False].keys()
+    for key in weights[True]:
+        assert (weights[True][key] == weights[False][key]).all(), key  # the same samples, the same updates
+
+
+@pytest.mark.parametrize("bad_flag", ["--policy.horizon=7", "--policy.n_obs_steps=many"])
+def test_lerobots_own_config_errors_are_lerobots_with_the_plugin(pusht_state_dataset, tmp_path, bad_flag):
+    """A mistake in a LeRobot policy's flags: the same exit status and the same last line either way."""
+    outcomes = []
+    for with_plugin in (True, False):
+        args = [a for a in _diffusion_args(pusht_state_dataset, tmp_path / f"out_{with_plugin}") if not a.startswith(bad_flag.split("=")[0])]
+        result = _lerobot_train(with_plugin, *args, bad_flag)
+        lines = [line for line in result.stderr.strip().splitlines() if "torchcodec" not in line]
+        outcomes.append((result.returncode, lines[-1] if lines else ""))
+    assert outcomes[0] == outcomes[1]
+    assert outcomes[0][0] != 0
