@@ -244,3 +244,31 @@ def test_the_planners_first_reverse_step_starts_from_pure_noise():
         assert seen[0] == config.num_train_timesteps - 1, (config.noise_scheduler_type, seen)
         assert scheduler.alphas_cumprod[seen[0]] < 1e-5  # no signal left: the initial draw is what it should be
         assert len(seen) == config.num_inference_steps and seen == sorted(seen, reverse=True)
+
+
+def test_composed_guidance_adds_what_each_condition_asks_for():
+    """Two conditions on Gaussian data N(mu, 0.3^2): "A" moves channel 0's mean to +0.5, "B" moves
+    channel 1's to -0.4. With the exact denoisers, eps_u + (eps_A - eps_u) + (eps_B - eps_u) is the
+    denoiser of N(mu_A + mu_B, 0.3^2): samples asked for both land on both (Ajay et al. sec. 3.3)."""
+    scheduler = DDIMScheduler(num_train_timesteps=100, beta_schedule="squaredcos_cap_v2", clip_sample=False,
+                              timestep_spacing="trailing", prediction_type="epsilon")
+    shift = torch.tensor([[0.5, 0.0], [0.0, -0.4]])  # condition i's mean
+    std = 0.3
+
+    def denoise_fn(x_t, t, condition, drop):
+        assert drop.shape == (x_t.shape[0], 2)
+        mean = ((~drop).float() @ shift)[:, None, :]  # the conditions a row keeps, each adding its shift
+        alpha_bar = scheduler.alphas_cumprod[t].reshape(-1, 1, 1)
+        return (1 - alpha_bar).sqrt() * (x_t - alpha_bar.sqrt() * mean) / (alpha_bar * std**2 + 1 - alpha_bar)
+
+    def draw(weights):
+        out = sample(denoise_fn, scheduler, {"c": torch.zeros(1, 1)}, (4, 2), batch_size=1, num_inference_steps=20,
+                     num_candidates=512, guidance_weight=weights, eta=1.0, generator=torch.Generator().manual_seed(0))
+        return out.reshape(-1, 2)
+
+    both, only_a, neither = draw([1.0, 1.0]), draw([1.0, 0.0]), draw([0.0, 0.0])
+    torch.testing.assert_close(both.mean(0), torch.tensor([0.5, -0.4]), atol=0.03, rtol=0)
+    torch.testing.assert_close(only_a.mean(0), torch.tensor([0.5, 0.0]), atol=0.03, rtol=0)
+    torch.testing.assert_close(neither.mean(0), torch.tensor([0.0, 0.0]), atol=0.03, rtol=0)
+    # The composition moves the samples and keeps their spread (20 DDIM steps draw it a little narrow).
+    torch.testing.assert_close(both.std(0), neither.std(0), atol=0.01, rtol=0)

@@ -7,7 +7,10 @@ is an argument and not a code path (see STYLE.md, CleanDiffuser). It supports:
 - an inpainting mask (Diffuser's `apply_conditioning`: the current state at step 0, a goal at the
   last step), applied to the initial noise and after every reverse step with the clean values;
 - classifier-free guidance (Decision Diffuser, Ajay et al. 2022, eq. 3):
-  eps = eps_uncond + w * (eps_cond - eps_uncond), with both branches in one batched forward;
+  eps = eps_uncond + w * (eps_cond - eps_uncond), with both branches in one batched forward; and
+  its composition over K conditions (Ajay et al. 2022, sec. 3.3, after Liu et al. 2022):
+  eps = eps_uncond + sum_i w_i * (eps_i - eps_uncond), where eps_i keeps condition i alone, K + 1
+  branches in one forward;
 - gradient guidance from a value function (Diffuser, Janner et al. 2022, sec. 3.2 / `n_step_guided_p_sample`):
   before each reverse step, `n_guide_steps` ascent steps x <- x + guide_scale * var * grad J(x, t),
   where var is the variance of the reverse step actually taken (t -> t - k for a solver that strides
@@ -22,8 +25,8 @@ is an argument and not a code path (see STYLE.md, CleanDiffuser). It supports:
 
 The denoiser is a callable `denoise_fn(x_t, t, condition, drop_condition) -> model_output` where
 `condition` is a dict of tensors with a leading batch dimension (already expanded to B * N) that the
-caller computed once per plan, and `drop_condition` is a bool tensor (batch,) saying which rows
-must ignore the classifier-free condition.
+caller computed once per plan, and `drop_condition` is a bool tensor saying which rows must ignore
+the classifier-free condition: (batch,) for one condition, (batch, K) per condition when composing.
 """
 
 import functools
@@ -175,6 +178,8 @@ def sample(
         inpaint_mask / inpaint_values: bool mask and clean values, shaped (batch_size, horizon, dim);
             broadcast over candidates.
         guidance_weight: classifier-free guidance weight w; None or 1.0 runs the conditional branch only.
+            A sequence of K weights composes K conditions (one weight each; the denoiser then gets a
+            (rows, K) drop mask, and the branches are: every condition dropped, then each alone).
         value_fn: J(x_t, t, condition) -> (batch,) value estimates, for gradient guidance.
         guide_scale: the ascent step on J per unit of step variance (`scale_grad_by_std`), in J's units.
         t_stopgrad: no guidance on the last `t_stopgrad` sampling (reverse) steps, as the reference's
@@ -215,11 +220,23 @@ def sample(
             x = scheduler.add_noise(init_trajectory.repeat_interleave(num_candidates, dim=0), x, start)
     x = apply_inpainting(x, inpaint_mask, inpaint_values)
 
-    use_cfg = guidance_weight is not None and guidance_weight != 1.0
+    weights = None if guidance_weight is None else (
+        [float(guidance_weight)] if isinstance(guidance_weight, (int, float)) else [float(w) for w in guidance_weight]
+    )
+    composed = weights is not None and len(weights) > 1
+    use_cfg = composed or (weights is not None and weights[0] != 1.0)
+    branches = len(weights) + 1 if use_cfg else 1
     if use_cfg:
-        # Both branches in one forward: rows [0, rows) conditioned, [rows, 2 rows) unconditioned.
-        doubled_condition = {k: torch.cat([v, v]) for k, v in condition.items()}
-        drop = torch.cat([torch.zeros(rows, dtype=torch.bool), torch.ones(rows, dtype=torch.bool)]).to(device)
+        # All branches in one forward. One condition: rows [0, rows) conditioned, [rows, 2 rows)
+        # unconditioned. K conditions: block 0 drops every condition, block i keeps condition i alone.
+        stacked_condition = {k: torch.cat([v] * branches) for k, v in condition.items()}
+        if composed:
+            k = len(weights)
+            keep_alone = ~torch.eye(k, dtype=torch.bool, device=device)  # row i: drop all but i
+            drop = torch.cat([torch.ones(rows, k, dtype=torch.bool, device=device),
+                              *(keep_alone[i].expand(rows, k) for i in range(k))])
+        else:
+            drop = torch.cat([torch.zeros(rows, dtype=torch.bool), torch.ones(rows, dtype=torch.bool)]).to(device)
     keep = torch.zeros(rows, dtype=torch.bool, device=device)
 
     for step_index, t in enumerate(timesteps):
@@ -239,9 +256,11 @@ def sample(
                 x = apply_inpainting(x + grad_scale * grad, inpaint_mask, inpaint_values)
 
         if use_cfg:
-            out = denoise_fn(torch.cat([x, x]), torch.cat([t_batch, t_batch]), doubled_condition, drop)
-            cond_out, uncond_out = out.chunk(2)
-            model_output = uncond_out + guidance_weight * (cond_out - uncond_out)
+            out = denoise_fn(torch.cat([x] * branches), torch.cat([t_batch] * branches), stacked_condition, drop).chunk(branches)
+            if composed:
+                model_output = out[0] + sum(w * (branch - out[0]) for w, branch in zip(weights, out[1:], strict=True))
+            else:
+                model_output = out[1] + weights[0] * (out[0] - out[1])
         else:
             model_output = denoise_fn(x, t_batch, condition, keep)
 
