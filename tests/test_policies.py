@@ -282,3 +282,43 @@ def test_a_value_head_width_the_group_norm_cannot_split_is_refused_in_one_senten
     with pytest.raises(ValueError, match=r"`value_hidden_dim` \(36\) must be even with value_hidden_dim / 2 a multiple of n_groups \(8\).*--policy.value_hidden_dim=32"):
         make_config("diffuser", value_hidden_dim=36)
     make_config("diffuser", value_hidden_dim=48)
+
+
+def test_decision_diffuser_composes_several_conditions(pusht_state_dataset, tmp_path, monkeypatch):
+    """Conditioned on the episode return and the episode's success together: one embedding and one
+    dropout each, K + 1 U-Net branches a step, the weights and targets in the plan record; saved and
+    reloaded it plans the same."""
+    from lerobot_diffuser.policies.decision_diffuser import modeling_decision_diffuser
+    from lerobot_diffuser.returns import EPISODE_RETURN_FEATURE, EPISODE_SUCCESS_FEATURE
+
+    conditions = [EPISODE_RETURN_FEATURE, EPISODE_SUCCESS_FEATURE]
+    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, conditions=conditions,
+                                         condition_weights=[1.2, 2.0])
+    assert set(conditions) <= set(policy.config.condition_features) and len(policy.model.condition_embeddings) == 2
+    loss, _ = policy.forward(batch)
+    assert torch.isfinite(loss)
+    branches = []
+    real_sample = modeling_decision_diffuser.sample
+
+    def spy(denoise_fn, *args, **kwargs):
+        def counting(x_t, t, condition, drop):
+            branches.append(tuple(drop.shape))
+            return denoise_fn(x_t, t, condition, drop)
+        return real_sample(counting, *args, **kwargs)
+
+    monkeypatch.setattr(modeling_decision_diffuser, "sample", spy)
+    policy.eval()
+    observation = current_observation(batch)
+    torch.manual_seed(3)
+    chunk = policy.predict_action_chunk(observation)
+    assert branches and all(shape == (3 * 8, 2) for shape in branches)  # uncond + one per condition, batch 8
+    assert policy.last_plan.conditioning["guidance_weights"] == {EPISODE_RETURN_FEATURE: 1.2, EPISODE_SUCCESS_FEATURE: 2.0}
+    policy.save_pretrained(tmp_path)
+    reloaded = DecisionDiffuserPolicy.from_pretrained(tmp_path).eval()
+    torch.manual_seed(3)
+    assert torch.equal(reloaded.predict_action_chunk(observation), chunk)
+
+    with pytest.raises(Exception, match="condition_weights has 1 values for 2"):
+        make_config("decision_diffuser", conditions=conditions, condition_weights=[1.0])
+    with pytest.raises(Exception, match="observation.episode_no_contact"):
+        policy_and_batch("decision_diffuser", pusht_state_dataset, conditions=[EPISODE_SUCCESS_FEATURE, "observation.episode_no_contact"])

@@ -327,3 +327,22 @@ def test_decision_diffuser_trains_on_the_output_through_lerobot_train(tmp_path):
     assert config["return_spec"] == metadata["reward_spec"]
     assert config["return_discount"] == metadata["discount"]
     assert config["return_normalisation"] == metadata["episode_return_normalisation"]
+
+
+def test_episode_outcomes_are_labelled_as_separate_conditions(tmp_path):
+    """observation.episode_success and observation.episode_no_contact: the same at every frame of an
+    episode, from the success signal and the collision flags (Decision Diffuser composes them)."""
+    from lerobot_diffuser.returns import EPISODE_NO_CONTACT_FEATURE, EPISODE_SUCCESS_FEATURE
+
+    success = [[False, False, True], [False, False], [False, True]]
+    collision = [[False, True, False], [False, False], [False, False]]
+    source = make_dataset(tmp_path / "source", [[0.0] * 3, [0.0] * 2, [0.0] * 2], success=success, collision=collision)
+    result = label(source, tmp_path / "out", CompositeReward(success_bonus=1.0, time_penalty=0.1, collision_penalty=0.5))
+    labelled = LeRobotDataset("local/labelled", root=tmp_path / "out")
+    np.testing.assert_array_equal(column(labelled, EPISODE_SUCCESS_FEATURE), [1, 1, 1, 0, 0, 1, 1])
+    np.testing.assert_array_equal(column(labelled, EPISODE_NO_CONTACT_FEATURE), [0, 0, 0, 1, 1, 1, 1])
+    assert set(result.metadata["episode_outcome_features"]) == {EPISODE_SUCCESS_FEATURE, EPISODE_NO_CONTACT_FEATURE}
+    assert f"`{EPISODE_NO_CONTACT_FEATURE}`" in (tmp_path / "out" / "README.md").read_text()
+    # Without a collision column there is no "no contact" to say; without success, no success label.
+    plain = label(make_dataset(tmp_path / "plain", REWARDS), tmp_path / "plain_out", DatasetReward())
+    assert plain.metadata["episode_outcome_features"] == {}

@@ -15,6 +15,10 @@ frames carry, under a reward specification (`lerobot_diffuser.returns.specs`):
   before success, a good episode carries a high value at every step, so a target of 1.0 is a
   condition seen in training from any state of such an episode: Decision Diffuser's default
   condition (float32, shape (1,));
+- `observation.episode_success` (where a success signal is known) and
+  `observation.episode_no_contact` (where the dataset has a per-frame collision flag): 1.0 at
+  every frame of an episode that succeeded / that never touched, else 0.0; separate conditions that
+  Decision Diffuser can ask for together (`--policy.conditions`, composed guidance);
 
 and `meta/returns.json`, read by `load_return_metadata`, which records the spec, the discount and
 the raw scale, so that a `target_return` means the same at inference as in training.
@@ -35,8 +39,12 @@ from lerobot_diffuser.returns.specs import (  # noqa: F401
 
 RETURN_TO_GO_KEY = "observation.return_to_go"
 EPISODE_RETURN_FEATURE = "observation.episode_return"
+# Episode outcomes, 1.0 or 0.0 at every frame of an episode: it succeeded / no frame of it had a
+# collision. Decision Diffuser can condition on them together (composed guidance, `conditions`).
+EPISODE_SUCCESS_FEATURE = "observation.episode_success"
+EPISODE_NO_CONTACT_FEATURE = "observation.episode_no_contact"
 # Every frame label the labeller writes under observation.*: conditions, never observations.
-RETURN_CONDITION_KEYS = (RETURN_TO_GO_KEY, EPISODE_RETURN_FEATURE)
+RETURN_CONDITION_KEYS = (RETURN_TO_GO_KEY, EPISODE_RETURN_FEATURE, EPISODE_SUCCESS_FEATURE, EPISODE_NO_CONTACT_FEATURE)
 LABELLED_REWARD_KEY = "next.labelled_reward"
 # Column added to meta/episodes: the undiscounted return of the episode, in reward units.
 EPISODE_RETURN_KEY = "returns/episode_return"

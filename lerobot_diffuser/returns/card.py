@@ -39,7 +39,7 @@ def describe_returns(metadata: dict, command: str) -> str:
     lines = [
         f"Return-labelled copy of `{source['repo_id']}` ({source['total_episodes']} episodes, "
         f"{source['total_frames']} frames), written by `lerobot-diffuser-label-returns`. "
-        "All source columns are unchanged; three columns are added:",
+        "All source columns are unchanged; these columns are added:",
         "",
         f"- `{metadata['reward_key']}`: the per-frame reward under the reward specification below.",
         f"- `{metadata['return_key']}`: the discounted return-to-go to the end of the episode, "
@@ -57,6 +57,8 @@ def describe_returns(metadata: dict, command: str) -> str:
             if metadata.get("episode_return_feature")
             else []
         ),
+        *(f"- `{key}`: {meaning} (a condition for Decision Diffuser's `--policy.conditions`)."
+          for key, meaning in (metadata.get("episode_outcome_features") or {}).items()),
         "",
         f"The undiscounted episode return is the episode column `{metadata['episode_return_key']}`; "
         "everything below is also in [meta/returns.json](meta/returns.json).",

@@ -31,7 +31,7 @@ from lerobot.datasets import LeRobotDataset, modify_features
 from lerobot.datasets.compute_stats import aggregate_stats, compute_episode_stats
 from lerobot.datasets.io_utils import load_stats, write_stats
 from lerobot.datasets.utils import DATA_DIR, EPISODES_DIR
-from lerobot.utils.constants import HF_LEROBOT_HOME
+from lerobot.utils.constants import HF_LEROBOT_HOME, SUCCESS
 from lerobot.utils.io_utils import write_json
 from lerobot.utils.utils import init_logging
 from tqdm import tqdm
@@ -41,7 +41,9 @@ from lerobot_diffuser.data.check import check_dataset_files
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.provenance import collection_provenance
 from lerobot_diffuser.returns import (
+    EPISODE_NO_CONTACT_FEATURE,
     EPISODE_RETURN_FEATURE,
+    EPISODE_SUCCESS_FEATURE,
     EPISODE_RETURN_KEY,
     LABELLED_REWARD_KEY,
     RETURN_TO_GO_KEY,
@@ -49,6 +51,7 @@ from lerobot_diffuser.returns import (
 )
 from lerobot_diffuser.returns.card import card_kwargs, write_card
 from lerobot_diffuser.returns.specs import (
+    DEFAULT_COLLISION_KEY,
     EpisodeFrames,
     ReturnLabellingError,
     RewardSpec,
@@ -62,6 +65,8 @@ NEW_FEATURES = {
     LABELLED_REWARD_KEY: SCALAR_FEATURE,
     RETURN_TO_GO_KEY: SCALAR_FEATURE,
     EPISODE_RETURN_FEATURE: SCALAR_FEATURE,
+    EPISODE_SUCCESS_FEATURE: SCALAR_FEATURE,
+    EPISODE_NO_CONTACT_FEATURE: SCALAR_FEATURE,
 }
 _MAX_LISTED = 20
 
@@ -138,7 +143,7 @@ def label_returns(cfg: LabelReturnsConfig, progress: bool = True) -> LabelResult
     output_root = Path(cfg.output_root) if cfg.output_root else HF_LEROBOT_HOME / output_repo_id
     source = _load_source(cfg)
     _check_output_path(Path(source.root), output_root, cfg.overwrite)
-    success_source, table, successful = _read_label_inputs(cfg, source)
+    success_source, table, successful, (outcome_success, collision_key) = _read_label_inputs(cfg, source)
 
     rewards, raw_rtg, episodes = _compute_labels(
         cfg.reward, cfg.discount, table, success_source, successful, progress
@@ -189,6 +194,9 @@ def label_returns(cfg: LabelReturnsConfig, progress: bool = True) -> LabelResult
         RETURN_TO_GO_KEY: return_to_go,
         EPISODE_RETURN_FEATURE: episode_return,
     }
+    outcomes = _episode_outcomes(table, episodes, outcome_success, successful, collision_key)
+    new_columns.update(outcomes)
+    metadata["episode_outcome_features"] = {key: OUTCOME_MEANINGS[key] for key in outcomes}
 
     _write_output(source, output_root, output_repo_id, new_columns, episodes, metadata, cfg, progress)
     if cfg.push_to_hub:
@@ -217,15 +225,27 @@ def _read_label_inputs(cfg: LabelReturnsConfig, source: LeRobotDataset):
         spec, frame_columns, set(episodes_meta.column_names), episode_indices
     )
     frame_keys = set(spec.frame_keys())
-    if success_source is not None and success_source.kind == "frame":
-        frame_keys.add(success_source.key)
+    # The episode-outcome label "success" reads the spec's success signal, or the dataset's own
+    # per-frame flag (LeRobot's `next.success`) under a spec that has no use for success.
+    outcome_success = success_source
+    if outcome_success is None and SUCCESS in frame_columns:
+        outcome_success = SuccessSource("frame", SUCCESS)
+    for source_of_success in (success_source, outcome_success):
+        if source_of_success is not None and source_of_success.kind == "frame":
+            frame_keys.add(source_of_success.key)
+    # The episode-outcome label "no contact" reads the spec's collision flag, or the dataset's own.
+    collision_key = getattr(spec, "collision_key", DEFAULT_COLLISION_KEY)
+    collision_key = collision_key if collision_key in frame_columns else None
+    if collision_key is not None:
+        frame_keys.add(collision_key)
     table = _read_frame_columns(Path(source.root), sorted(frame_keys))
     if len(table["episode_index"]) != source.meta.total_frames:
         raise ReturnLabellingError(
             f"{source.root}: meta/info.json says {source.meta.total_frames} frames but data/ holds "
             f"{len(table['episode_index'])}; the dataset is inconsistent. Repair or re-record it."
         )
-    return success_source, table, _successful_episodes(spec, success_source, episodes_meta)
+    successful = _successful_episodes(spec, success_source, episodes_meta)
+    return success_source, table, successful, (outcome_success, collision_key)
 
 
 def _validate_scalars(cfg: LabelReturnsConfig) -> None:
@@ -298,6 +318,33 @@ def _read_frame_columns(root: Path, keys: list[str]) -> dict[str, np.ndarray]:
             column = pc.list_flatten(column)  # shape (1,) stored as a one-element list
         columns[key] = pc.cast(column, pa.float64()).to_numpy(zero_copy_only=False)
     return columns
+
+
+OUTCOME_MEANINGS = {
+    EPISODE_SUCCESS_FEATURE: "1.0 at every frame of an episode that succeeded (the success signal above), else 0.0",
+    EPISODE_NO_CONTACT_FEATURE: "1.0 at every frame of an episode none of whose frames has a collision flag, else 0.0",
+}
+
+
+def _episode_outcomes(table, episodes, success_source, successful, collision_key) -> dict[str, np.ndarray]:
+    """Per-frame episode outcomes (success, no contact), each where its signal is known."""
+    total = len(table["episode_index"])
+    out = {}
+    if success_source is not None:
+        success = np.zeros(total, dtype=np.float32)
+        for episode_index, rows in episodes:
+            if success_source.kind == "frame":
+                flags = table[success_source.key][rows]
+                success[rows] = float(np.nansum(flags != 0) > 0)
+            else:
+                success[rows] = float(episode_index in successful)
+        out[EPISODE_SUCCESS_FEATURE] = success
+    if collision_key is not None:
+        no_contact = np.zeros(total, dtype=np.float32)
+        for _, rows in episodes:
+            no_contact[rows] = float(not np.any(np.nan_to_num(table[collision_key][rows]) != 0))
+        out[EPISODE_NO_CONTACT_FEATURE] = no_contact
+    return out
 
 
 def _successful_episodes(spec: RewardSpec, source: SuccessSource | None, episodes_meta) -> set[int]:

@@ -85,6 +85,12 @@ class DecisionDiffuserConfig(PlannerConfig):
     guidance_weight: float = 1.2
     # Width of the return embedding.
     return_embed_dim: int = 64
+    # Labels the plan is conditioned on together, each with its own embedding and independent dropout, composed at sampling as eps_u + sum_i w_i (eps_i - eps_u) (Ajay et al. sec. 3.3), e.g. [observation.episode_success, observation.episode_no_contact]; None = return_key alone (default None).
+    conditions: list[str] | None = None
+    # Value asked of each of `conditions` at inference, in its label's units; None = target_return for each (default None).
+    condition_targets: list[float] | None = None
+    # Guidance weight of each of `conditions`; None = guidance_weight for each (default None).
+    condition_weights: list[float] | None = None
     # Recorded at training time from the dataset's meta/returns.json: the reward spec behind return_key.
     return_spec: dict | None = None
     # Recorded at training time from meta/returns.json: the discount of the returns-to-go.
@@ -111,12 +117,46 @@ class DecisionDiffuserConfig(PlannerConfig):
             )
         if not 0.0 <= self.condition_dropout < 1.0:
             raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
+        if self.conditions is not None:
+            if not self.conditions or len(set(self.conditions)) != len(self.conditions):
+                raise ValueError(f"--policy.conditions={self.conditions} must list distinct labels (or be null).")
+            for name in ("condition_targets", "condition_weights"):
+                value = getattr(self, name)
+                if value is not None and len(value) != len(self.conditions):
+                    raise ValueError(
+                        f"--policy.{name} has {len(value)} values for {len(self.conditions)} --policy.conditions "
+                        f"{self.conditions}; give one per condition, or null."
+                    )
+        elif self.condition_targets is not None or self.condition_weights is not None:
+            raise ValueError("--policy.condition_targets / condition_weights need --policy.conditions=[...].")
+
+    @property
+    def condition_keys(self) -> list[str]:
+        """The labels the plan is conditioned on, in order (`conditions`, or `return_key` alone)."""
+        return list(self.conditions) if self.conditions else [self.return_key]
+
+    @property
+    def targets(self) -> list[float]:
+        return list(self.condition_targets) if self.condition_targets else [self.target_return] * len(self.condition_keys)
+
+    @property
+    def weights(self) -> list[float]:
+        return list(self.condition_weights) if self.condition_weights else [self.guidance_weight] * len(self.condition_keys)
 
     def validate_features(self) -> None:
         super().validate_features()
         if self.num_candidates is None:  # the shared field allows None for Diffuser's value-head default
             self.num_candidates = 1
-        if not self.take_condition_feature(self.return_key):
+        if self.conditions:
+            missing = [key for key in self.conditions if not self.take_condition_feature(key)]
+            if missing:
+                raise ValueError(
+                    f"--policy.conditions names {missing}, which the dataset lacks (its labels: "
+                    f"{sorted(self.condition_features or {})}). `{RETURN_LABEL_COMMAND}` writes "
+                    "observation.episode_success (with a success signal) and observation.episode_no_contact (with "
+                    "a collision column) next to the returns; label the dataset again, or list labels it has."
+                )
+        elif not self.take_condition_feature(self.return_key):
             labels = sorted(self.condition_features or {})
             instead = (
                 f"or pass --policy.return_key={labels[0]} (a return label the dataset has)"

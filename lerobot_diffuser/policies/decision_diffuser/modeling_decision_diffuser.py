@@ -36,8 +36,12 @@ class DecisionDiffuserModel(nn.Module):
         self.config = config
         self.state_dim = config.state_dim
         self.encoder = ObservationEncoder(config)
+        # One embedding per condition; the first keeps its name so that one-condition checkpoints load as before.
+        keys = config.condition_keys
         self.return_condition = ReturnCondition(config.return_embed_dim)
-        self.unet = make_temporal_unet(config, self.state_dim, self.encoder.output_dim + config.return_embed_dim)
+        if len(keys) > 1:
+            self.extra_conditions = nn.ModuleList(ReturnCondition(config.return_embed_dim) for _ in keys[1:])
+        self.unet = make_temporal_unet(config, self.state_dim, self.encoder.output_dim + len(keys) * config.return_embed_dim)
         self.inverse_dynamics = InverseDynamics(
             self.state_dim, config.action_feature.shape[0], self.encoder.output_dim, config.inverse_dynamics_hidden_dim
         )
@@ -54,21 +58,30 @@ class DecisionDiffuserModel(nn.Module):
         values[:, 0] = current_state
         return mask, values
 
-    def _denoise(self, x_t: Tensor, t: Tensor, observation_cond: Tensor, return_to_go: Tensor, drop: Tensor) -> Tensor:
-        global_cond = torch.cat([observation_cond, self.return_condition(return_to_go, drop)], dim=-1)
-        return self.unet(x_t, t, global_cond=global_cond)
+    @property
+    def condition_embeddings(self) -> list[ReturnCondition]:
+        return [self.return_condition, *getattr(self, "extra_conditions", [])]
+
+    def _embed_conditions(self, values: list[Tensor], drop: Tensor) -> Tensor:
+        """values: one (B,) tensor per condition; drop: (B, K) -> (B, K * return_embed_dim)."""
+        embeddings = self.condition_embeddings
+        return torch.cat([embed(value, drop[:, i]) for i, (embed, value) in enumerate(zip(embeddings, values, strict=True))], dim=-1)
 
     def compute_loss(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
         config = self.config
         n_obs = config.n_obs_steps
         observation_cond = self.encode(batch)
         states = planned_states(batch, config)[:, n_obs - 1 :]  # (B, H, S), step 0 = now
-        return_to_go = current_value(batch, config.return_key, n_obs)
-        drop = ReturnCondition.training_drop_mask(states.shape[0], config.condition_dropout, states.device)
+        labels = [current_value(batch, key, n_obs) for key in config.condition_keys]
+        # Each condition dropped on its own (what composing them at sampling needs: every one alone).
+        drop = torch.stack(
+            [ReturnCondition.training_drop_mask(states.shape[0], config.condition_dropout, states.device) for _ in labels], dim=1
+        )
         mask, values = self._inpainting(states[:, 0])
 
         noisy, noise, timesteps = noised_for_training(self.noise_scheduler, states, mask, values)
-        prediction = self._denoise(noisy, timesteps, observation_cond, return_to_go, drop)
+        global_cond = torch.cat([observation_cond, self._embed_conditions(labels, drop)], dim=-1)
+        prediction = self.unet(noisy, timesteps, global_cond=global_cond)
         target = states if config.prediction_type == "sample" else noise
         weights = (~mask).float()
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / weights.sum()
@@ -89,29 +102,33 @@ class DecisionDiffuserModel(nn.Module):
         config = self.config
         batch_size = global_cond.shape[0]
         mask, values = self._inpainting(planned_states(batch, config)[:, -1])
-        target = torch.full((batch_size,), config.target_return, dtype=global_cond.dtype, device=global_cond.device)
+        k = len(config.condition_keys)
+        targets = [torch.full((batch_size,), target, dtype=global_cond.dtype, device=global_cond.device) for target in config.targets]
 
-        # The U-Net's conditioning, with and without the return, computed once per plan rather than
-        # at every denoising step; each row of a step picks one by its classifier-free drop flag.
-        keep = torch.zeros(batch_size, dtype=torch.bool, device=target.device)
-        with_return = torch.cat([global_cond, self.return_condition(target, keep)], dim=-1)
-        without_return = torch.cat([global_cond, self.return_condition(target, ~keep)], dim=-1)
+        # Each condition's embedding, with and without it, computed once per plan rather than at
+        # every denoising step; each row of a step picks one per condition by its drop flags.
+        keep = torch.zeros(batch_size, k, dtype=torch.bool, device=global_cond.device)
+        embedded = {"observation": global_cond}
+        for i, embed in enumerate(self.condition_embeddings):
+            embedded[f"with_{i}"] = embed(targets[i], keep[:, i])
+            embedded[f"without_{i}"] = embed(targets[i], ~keep[:, i])
 
         def denoise_fn(x_t, t, condition, drop_condition):
-            unet_cond = torch.where(drop_condition[:, None], condition["without_return"], condition["with_return"])
-            return self.unet(x_t, t, global_cond=unet_cond)
+            drop = drop_condition.reshape(x_t.shape[0], -1).expand(-1, k)  # (rows,) when one condition
+            parts = [torch.where(drop[:, i, None], condition[f"without_{i}"], condition[f"with_{i}"]) for i in range(k)]
+            return self.unet(x_t, t, global_cond=torch.cat([condition["observation"], *parts], dim=-1))
 
         states = sample(
             denoise_fn,
             self.noise_scheduler,
-            {"with_return": with_return, "without_return": without_return},
+            embedded,
             (config.horizon, self.state_dim),
             batch_size=batch_size,
             num_inference_steps=config.num_inference_steps or config.num_train_timesteps,
             num_candidates=num_candidates,
             inpaint_mask=mask,
             inpaint_values=values,
-            guidance_weight=config.guidance_weight,
+            guidance_weight=config.weights if k > 1 else config.guidance_weight,
             temperature=config.sampling_temperature,
             eta=config.ddim_eta,
             generator=generator,
@@ -121,6 +138,9 @@ class DecisionDiffuserModel(nn.Module):
         )
         actions = self.inverse_dynamics(states.flatten(0, 1), global_cond.repeat_interleave(num_candidates, dim=0))
         conditioning = {"target_return": config.target_return, "guidance_weight": config.guidance_weight}
+        if k > 1:
+            conditioning = {"conditions": dict(zip(config.condition_keys, config.targets, strict=True)),
+                            "guidance_weights": dict(zip(config.condition_keys, config.weights, strict=True))}
         return PlannedCandidates(
             actions=actions.reshape(batch_size, num_candidates, *actions.shape[1:]),
             states=states,
