@@ -52,6 +52,8 @@ class PlanRecord:
         (state units: metres in robosuite); None with one candidate. A per-plan uncertainty.
     score_disagreement: (B,) the standard deviation of the candidates' scores (value units), None
         without scores or with one candidate.
+    rejected_corrections: decision_diffuser: the control steps whose action recomputed from the
+        observed state failed a feasibility filter, so the plan's own action ran instead.
     input_corrections: per observed key, the dimensions the state guard changed before the network
         saw them (a dimension constant in the training data that was observed elsewhere, or a value
         clamped to the widened training range; `policies/common/input_guard.py`); {} when none.
@@ -79,6 +81,7 @@ class PlanRecord:
     executed_steps: int = 0
     action_source: str = "plan"
     input_corrections: dict[str, list[int]] = field(default_factory=dict)
+    rejected_corrections: list[int] = field(default_factory=list)
     path_disagreement: np.ndarray | None = None
     score_disagreement: np.ndarray | None = None
 

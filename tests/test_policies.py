@@ -322,3 +322,43 @@ def test_decision_diffuser_composes_several_conditions(pusht_state_dataset, tmp_
         make_config("decision_diffuser", conditions=conditions, condition_weights=[1.0])
     with pytest.raises(Exception, match="observation.episode_no_contact"):
         policy_and_batch("decision_diffuser", pusht_state_dataset, conditions=[EPISODE_SUCCESS_FEATURE, "observation.episode_no_contact"])
+
+
+def test_decision_diffusers_inverse_dynamics_can_follow_the_pair_alone(pusht_state_dataset):
+    """inverse_dynamics_observation=false: the reference's f(s_t, s_{t+1}); the observation cannot
+    change the action, only the planned next state can."""
+    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_observation=False,
+                                         inverse_dynamics_next_state_noise=0.05)
+    head = policy.model.inverse_dynamics
+    assert head.global_cond_dim == 0 and head.mlp[0].in_features == 2 * policy.config.state_dim
+    loss, info = policy.forward(batch)
+    assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
+    states = torch.randn(3, 4, policy.config.state_dim)
+    torch.testing.assert_close(head(states, None), head(states, torch.randn(3, 99)))
+    with pytest.raises(ValueError, match="inverse_dynamics_next_state_noise"):
+        make_config("decision_diffuser", inverse_dynamics_next_state_noise=-1.0)
+
+
+def test_decision_diffusers_observed_state_actions_pass_the_plans_filters(pusht_state_dataset):
+    """An action recomputed from the observed state that breaks an action bound is not sent: the
+    plan's own action (which passed) runs, and the record says at which step."""
+    from lerobot_diffuser.feasibility.config import FeasibilityConfig
+
+    policy, batch, _, _, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=1,
+                                              feasibility=FeasibilityConfig(action_bounds=True))
+    policy.eval()
+    observation = current_observation(batch)
+    policy.select_action(dict(observation))  # plans; the first action is the plan's own
+    record = policy.last_plan
+    assert record.status == ["feasible"]
+    # An inverse-dynamics head that, from here on, answers far outside the data's action range.
+    head = policy.planning_model.inverse_dynamics
+    original = head.forward
+    head.forward = lambda states, cond, noise=0.0: original(states, cond, noise) + 50.0
+    action = policy.select_action(dict(observation))
+    head.forward = original
+    low, high = policy.units.stat(ACTION, "min"), policy.units.stat(ACTION, "max")
+    sent = policy.units.unnormalize(ACTION, action)
+    assert bool(((sent >= low - 1e-5) & (sent <= high + 1e-5)).all())
+    assert record.rejected_corrections == [1]
+    np.testing.assert_allclose(record.executed_actions[0, 1], record.candidate_actions[0, record.chosen_index[0], 1], atol=1e-5)

@@ -105,10 +105,15 @@ class ValueHead(nn.Module):
 
 
 class InverseDynamics(nn.Module):
-    """a_t = f(s_t, s_{t+1}, observation embedding) (Ajay et al. 2022, sec. 3.1)."""
+    """a_t = f(s_t, s_{t+1}[, observation embedding]) (Ajay et al. 2022, sec. 3.1: the pair alone).
+
+    global_cond_dim = 0 leaves the observation embedding out, as the reference does: with it the head
+    can act as a behaviour-cloning policy of the observation and ignore the plan it should follow.
+    """
 
     def __init__(self, state_dim: int, action_dim: int, global_cond_dim: int, hidden_dim: int):
         super().__init__()
+        self.global_cond_dim = global_cond_dim
         self.mlp = nn.Sequential(
             nn.Linear(2 * state_dim + global_cond_dim, hidden_dim),
             nn.Mish(),
@@ -117,8 +122,15 @@ class InverseDynamics(nn.Module):
             nn.Linear(hidden_dim, action_dim),
         )
 
-    def forward(self, states: Tensor, global_cond: Tensor) -> Tensor:
-        """states (B, T, S) -> actions (B, T - 1, A) for each consecutive pair."""
-        pairs = torch.cat([states[:, :-1], states[:, 1:]], dim=-1)
+    def forward(self, states: Tensor, global_cond: Tensor | None, next_state_noise: float = 0.0) -> Tensor:
+        """states (B, T, S) -> actions (B, T - 1, A) for each consecutive pair; `next_state_noise`
+        (training only) perturbs each pair's s_{t+1}, so that the head follows plans as rough as the
+        planner's, not only the data's exact transitions."""
+        following = states[:, 1:]
+        if next_state_noise > 0:
+            following = following + next_state_noise * torch.randn_like(following)
+        pairs = torch.cat([states[:, :-1], following], dim=-1)
+        if self.global_cond_dim == 0:
+            return self.mlp(pairs)
         cond = global_cond[:, None].expand(-1, pairs.shape[1], -1)
         return self.mlp(torch.cat([pairs, cond], dim=-1))

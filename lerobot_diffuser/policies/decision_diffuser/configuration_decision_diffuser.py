@@ -60,6 +60,10 @@ class DecisionDiffuserConfig(PlannerConfig):
     Inverse dynamics:
         inverse_dynamics_hidden_dim: width of the 2-hidden-layer MLP (default 256).
         inverse_dynamics_weight: weight of its loss next to the diffusion loss (default 1.0).
+        inverse_dynamics_observation: whether the head also reads the observation embedding (default
+            True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
+        inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
+            (default 0), so the head stays sensible on a planned next state as rough as the planner's.
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible
@@ -102,6 +106,10 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_hidden_dim: int = 256
     # Weight of the inverse-dynamics loss next to the diffusion loss.
     inverse_dynamics_weight: float = 1.0
+    # Give the inverse-dynamics head the observation embedding as well as (s_t, s_t+1); false = the pair alone, as the reference (default true).
+    inverse_dynamics_observation: bool = True
+    # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
+    inverse_dynamics_next_state_noise: float = 0.0
 
     # DDIM stochasticity; 1 = DDPM's noise at every step, which sampling_temperature scales as the paper's sampler does (default 1.0).
     ddim_eta: float = 1.0
@@ -115,6 +123,8 @@ class DecisionDiffuserConfig(PlannerConfig):
                 f"decision_diffuser derives action t from planned states t and t+1, so `n_action_steps` "
                 f"({self.n_action_steps}) must be <= horizon - 1 ({self.horizon - 1})."
             )
+        if self.inverse_dynamics_next_state_noise < 0:
+            raise ValueError(f"`inverse_dynamics_next_state_noise` must be >= 0, got {self.inverse_dynamics_next_state_noise}.")
         if not 0.0 <= self.condition_dropout < 1.0:
             raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
         if self.conditions is not None:

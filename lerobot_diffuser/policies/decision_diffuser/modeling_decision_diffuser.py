@@ -2,11 +2,13 @@
 classifier-free guidance; an inverse-dynamics head turns the observed state and the plan's next
 state into the action that runs."""
 
+import numpy as np
 import torch
 import torch.nn.functional as F  # noqa: N812
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_diffuser.feasibility.filters import CandidateBatch
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.common.networks import (
     InverseDynamics,
@@ -43,7 +45,8 @@ class DecisionDiffuserModel(nn.Module):
             self.extra_conditions = nn.ModuleList(ReturnCondition(config.return_embed_dim) for _ in keys[1:])
         self.unet = make_temporal_unet(config, self.state_dim, self.encoder.output_dim + len(keys) * config.return_embed_dim)
         self.inverse_dynamics = InverseDynamics(
-            self.state_dim, config.action_feature.shape[0], self.encoder.output_dim, config.inverse_dynamics_hidden_dim
+            self.state_dim, config.action_feature.shape[0],
+            self.encoder.output_dim if config.inverse_dynamics_observation else 0, config.inverse_dynamics_hidden_dim,
         )
         self.noise_scheduler = make_noise_scheduler(config)
 
@@ -87,7 +90,7 @@ class DecisionDiffuserModel(nn.Module):
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / weights.sum()
 
         # Inverse dynamics on the data's own consecutive states (Ajay et al. train it on real transitions).
-        predicted_actions = self.inverse_dynamics(states, observation_cond)
+        predicted_actions = self.inverse_dynamics(states, observation_cond, config.inverse_dynamics_next_state_noise)
         action_error = F.mse_loss(predicted_actions, batch[ACTION][:, :-1], reduction="none").mean(dim=-1)
         valid = torch.ones_like(action_error)
         if config.do_mask_loss_for_padding and "action_is_pad" in batch:
@@ -182,7 +185,9 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         robot that drifts off the plan would not be corrected. Replanning stays every
         `n_action_steps` calls (`predict_action_chunk` still returns the open-loop chunk, the
         plan's own actions). The plan record's `executed_actions[:, k]` is overwritten with what
-        is sent at step k.
+        is sent at step k. With feasibility filters on, the corrected action must pass them as the
+        plan did (the chosen chunk with this step's action replaced); one that fails is not sent:
+        the plan's own action for this step runs, and `rejected_corrections` lists the step.
         """
         planned = super().select_action(batch, **kwargs)  # replans when due; the open-loop action
         record = self.last_plan
@@ -192,7 +197,28 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         history = self._history_batch(batch)
         observed = planned_states(history, self.config)[:, -1]
         pair = torch.stack([observed, self._chosen_states_normalised[:, step + 1]], dim=1)
-        action = model.inverse_dynamics(pair, model.encode(history))[:, 0]
+        # The observation embedding only where the head reads it (one encoder forward per control step).
+        observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None
+        action = model.inverse_dynamics(pair, observation)[:, 0]
         action = torch.where(self._hold[:, None], planned, action)  # the hold fallback sends hold_action
-        record.executed_actions[:, step] = self._numpy(self.units.unnormalize(ACTION, action))
+        physical = self._numpy(self.units.unnormalize(ACTION, action))
+        if self.config.feasibility.any_filter:
+            rejected = ~self._passes_filters(record, step, physical)
+            if rejected.any():
+                action = torch.where(torch.as_tensor(rejected, device=action.device)[:, None], planned, action)
+                physical = self._numpy(self.units.unnormalize(ACTION, action))
+                record.rejected_corrections.append(step)
+        record.executed_actions[:, step] = physical
         return action
+
+    def _passes_filters(self, record, step: int, corrected: np.ndarray) -> np.ndarray:
+        """(B,) whether the chosen chunk, with step `step`'s action replaced by `corrected`, passes every filter."""
+        rows = np.arange(len(record.chosen_index))
+        actions = record.candidate_actions[rows, record.chosen_index].copy()  # (B, H_a, A)
+        actions[:, step] = corrected
+        states = record.candidate_states[rows, record.chosen_index]
+        chunk = CandidateBatch(actions[:, None], states[:, None], record.state_keys)
+        feasible = np.ones(len(rows), dtype=bool)
+        for check in self._filters():
+            feasible &= check.check(chunk).feasible[:, 0]
+        return feasible
