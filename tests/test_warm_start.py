@@ -281,3 +281,20 @@ def test_replanning_builds_no_scheduler_to_decide_on_warm_start(monkeypatch):
     monkeypatch.setattr(sampler, "_make_noise_scheduler", lambda *a, **k: built.append(a) or real(*a, **k))
     assert _replans(policy, 8) == [True, True]
     assert built == []
+
+
+def test_a_filtered_state_blends_the_observation_with_the_previous_plans_prediction():
+    """state_filter_gain=g: the inpainted current state is g x observed + (1 - g) x the state the
+    previous plan predicted for now; the first plan after reset() starts from the observation."""
+    policy = _policy("diffuser", state_filter_gain=0.25, warm_start=False)
+    observation = {OBS_STATE: torch.full((1, 2), 0.5), ENV_STATE: torch.zeros(1, 4)}
+    for _ in range(4):  # one plan, its four actions run
+        policy.select_action(dict(observation))
+    first = policy.last_plan
+    torch.testing.assert_close(torch.as_tensor(first.candidate_states[0, 0, 0, :2]), torch.full((2,), 0.5))
+    predicted = policy._chosen_states_normalised[0, 4, :2]
+    policy.select_action(dict(observation))  # the second plan
+    expected = policy.units.unnormalize(OBS_STATE, 0.25 * torch.full((2,), 0.5) + 0.75 * predicted)
+    torch.testing.assert_close(torch.as_tensor(policy.last_plan.candidate_states[0, 0, 0, :2]), expected.float())
+    with pytest.raises(ValueError, match="state_filter_gain"):
+        make_config("diffuser", state_filter_gain=0.0)

@@ -80,6 +80,9 @@ class PlannerConfig(DiffusionConfig):
     # Observed states are clamped to the training range widened by this fraction of it on each side before they reach the network, and the plan record says when; None = no clamp (default 0.5).
     state_clamp_margin: float | None = 0.5
 
+    # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1]; None = the observed state as it is (default None).
+    state_filter_gain: float | None = None
+
     # Zero loss on actions padded past the episode end (padded states repeat the last state).
     do_mask_loss_for_padding: bool = True
 
@@ -123,6 +126,10 @@ class PlannerConfig(DiffusionConfig):
             raise ValueError(
                 f"`state_clamp_margin` must be >= 0 (a fraction of the training range) or null for no clamp, got "
                 f"{self.state_clamp_margin}."
+            )
+        if self.state_filter_gain is not None and not 0.0 < self.state_filter_gain <= 1.0:
+            raise ValueError(
+                f"`state_filter_gain` must be in (0, 1] (1 = the observation alone) or null, got {self.state_filter_gain}."
             )
         if self.ema_start_step < 0:
             raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")

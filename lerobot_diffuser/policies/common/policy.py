@@ -153,6 +153,25 @@ class PlannerPolicy(PreTrainedPolicy):
         history, self._input_corrections = self.state_guard.apply(self._raw_history(batch))
         return history
 
+    def _filtered_state(self, history: dict[str, Tensor]) -> dict[str, Tensor]:
+        """With `state_filter_gain`, the current planned state becomes gain x observed + (1 - gain) x
+        the previous plan's prediction of it (its state at the number of steps executed since): a
+        fixed-gain filter over one noisy reading and the model's own forecast. The first plan after
+        reset(), and a plan that did not run (hold fallback), leave the observation as it is."""
+        gain = self.config.state_filter_gain
+        record = self.last_plan
+        if gain is None or record is None or record.executed_steps == 0 or bool(self._hold.any()):
+            return history
+        index = min(record.executed_steps, self._chosen_states_normalised.shape[1] - 1)
+        predicted = self._chosen_states_normalised[:, index]
+        out, start = dict(history), 0
+        for key, dim in split_state_blocks(self.config):
+            current = history[key][:, -1]
+            blended = gain * current + (1 - gain) * predicted[:, start : start + dim].to(current.dtype)
+            out[key] = torch.cat([history[key][:, :-1], blended[:, None]], dim=1)
+            start += dim
+        return out
+
     def _raw_history(self, batch: dict[str, Tensor]) -> dict[str, Tensor]:
         if any(len(self._queues[key]) > 0 for key in self._observation_keys):
             return {key: torch.stack(list(self._queues[key]), dim=1) for key in self._observation_keys}
@@ -203,7 +222,7 @@ class PlannerPolicy(PreTrainedPolicy):
         t_start = time.perf_counter()
         deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3
         model = self.planning_model
-        history = self._history_batch(batch)
+        history = self._filtered_state(self._history_batch(batch))
         global_cond = model.encode(history)
         goal = self._goal_in_trajectory_units(history)
         t_encoded = time.perf_counter()
