@@ -272,3 +272,28 @@ def test_composed_guidance_adds_what_each_condition_asks_for():
     torch.testing.assert_close(neither.mean(0), torch.tensor([0.0, 0.0]), atol=0.03, rtol=0)
     # The composition moves the samples and keeps their spread (20 DDIM steps draw it a little narrow).
     torch.testing.assert_close(both.std(0), neither.std(0), atol=0.01, rtol=0)
+
+
+def test_decision_diffusers_shipped_sampler_on_the_two_mode_problem():
+    """The shipped default (5 DDIM steps, eta 1, temperature 0.5) is coarse on the two-mode problem:
+    about a quarter of the samples land between the modes (0.27; 20 steps: 0.002). It stays the
+    default because the closed loop on the validation panel did not tell it from 10 or 20 steps, or
+    from temperature 1 (docs/RESULTS.md), at a half to a quarter of the planning time. This pins
+    what the default does, so that a change to it or to the sampler shows here."""
+    from lerobot_diffuser.policies.common.sampler import make_noise_scheduler
+    from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
+
+    config = DecisionDiffuserConfig()
+    assert (config.num_inference_steps, config.ddim_eta, config.sampling_temperature) == (5, 1.0, 0.5)
+    scheduler = make_noise_scheduler(config)
+
+    def between_modes(steps):
+        out = sample(
+            _two_mode_denoiser(scheduler), scheduler, {"c": torch.zeros(1, 1)}, (H, D), batch_size=1,
+            num_inference_steps=steps, num_candidates=256, temperature=config.sampling_temperature,
+            eta=config.ddim_eta, generator=torch.Generator().manual_seed(0),
+        )
+        return float((out.abs() < 0.3).float().mean())
+
+    shipped, fine = between_modes(config.num_inference_steps), between_modes(20)
+    assert 0.15 < shipped < 0.35 and fine < 0.01
