@@ -179,3 +179,15 @@ def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint
     bad = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",
                           "--seeds=[5]", f"--output_dir={tmp_path / 'bad'}"], capture_output=True, text=True)
     assert bad.returncode == 2 and "x: --warp_drive is not a field of the checkpoint's DiffuserConfig" in bad.stderr.strip().splitlines()[-1]
+
+
+def test_episodes_in_several_processes_give_the_same_artifact(reach_checkpoint, first_run, tmp_path):
+    """--workers=2: jobs (policy x perturbation) run in two processes; the metrics are those of one."""
+    out = tmp_path / "parallel"
+    run_cli("lerobot-diffuser-eval", *eval_args(reach_checkpoint, out, "--workers=2"))
+    assert _metrics_without_latency(out) == _metrics_without_latency(first_run)
+    assert json.loads((out / "config.json").read_text())["not_applicable"].keys() == \
+        json.loads((first_run / "config.json").read_text())["not_applicable"].keys()
+    refused = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, tmp_path / "x", "--workers=2",
+                              "--rerun=true")], capture_output=True, text=True)
+    assert refused.returncode == 2 and "--rerun=true writes one recording" in refused.stderr.strip().splitlines()[-1]

@@ -111,6 +111,10 @@ class EvalConfig:
     replay: Path | None = None
     # Torch device for LeRobot policies (default cpu).
     device: str = "cpu"
+    # Processes that run episodes at once, one (policy, perturbation) job each; the artifact is the same as with one (default 1).
+    workers: int = 1
+    # Torch threads per process: a planner's numbers, and so a closed loop, differ in the last bits with the thread count, so it is fixed; None = torch's default (default 1).
+    torch_threads: int | None = 1
     # Steps per episode; None = the env's own limit (--env.episode_length) (default None).
     max_steps: int | None = None
     # Episodes drawn in the two path plots per policy (default 2).
@@ -143,6 +147,14 @@ class EvalConfig:
             raise EvaluationError("--resume=true and --overwrite=true contradict each other; pass only one.")
         if self.max_steps is not None and self.max_steps < 1:
             raise EvaluationError(f"--max_steps={self.max_steps} must be at least 1 (or null for the env's limit).")
+        if self.torch_threads is not None and self.torch_threads < 1:
+            raise EvaluationError(f"--torch_threads={self.torch_threads} must be at least 1 (or null for torch's default).")
+        if self.workers < 1:
+            raise EvaluationError(f"--workers={self.workers} must be at least 1.")
+        if self.workers > 1 and self.rerun:
+            raise EvaluationError(
+                "--rerun=true writes one recording from one process; run it with --workers=1, or drop --rerun."
+            )
         if self.plot_episodes < 0:
             raise EvaluationError(f"--plot_episodes={self.plot_episodes} must be >= 0.")
         # Parse now so that a typo stops the command before any checkpoint is loaded.

@@ -41,7 +41,7 @@ from lerobot_diffuser.evaluation.trace import jsonable, plan_fields, step_row
 
 PARTS = "parts"
 # Flags that do not change what is measured; everything else must match for --resume.
-_RUN_ONLY = {"resume", "overwrite", "replay", "rerun", "plot_episodes", "output_dir"}
+_RUN_ONLY = {"resume", "overwrite", "replay", "rerun", "plot_episodes", "output_dir", "workers"}
 
 
 def _versions() -> dict[str, str]:
@@ -127,6 +127,17 @@ class Harness:
                 self.checkpoints[name]["overrides"] = overrides
         self.max_steps = cfg.max_steps
         self._preflight()
+
+    @classmethod
+    def for_jobs(cls, cfg: EvalConfig, checkpoints: dict) -> "Harness":
+        """A harness that runs jobs only, with checkpoints already resolved and checked (a worker's)."""
+        harness = cls.__new__(cls)
+        harness.cfg, harness.checkpoints, harness.notes = cfg, checkpoints, []
+        harness.panel = parse_seed_panel(cfg.seeds)
+        harness.perturbations = [parse_perturbation(p) for p in cfg.perturbations]
+        harness.env_task = getattr(cfg.env, "task", None)
+        harness.max_steps = cfg.max_steps
+        return harness
 
     def _preflight(self) -> None:
         """Refuse, before any episode, policies that cannot run on this env (features, baselines' tasks)."""
@@ -244,20 +255,26 @@ class Harness:
         }
 
     def run(self) -> Path:
-        import pandas as pd
         from tqdm import tqdm
 
         from lerobot_diffuser.evaluation.report import finalize
 
         cfg = self.cfg
         print(f"lerobot-diffuser-eval: {describe_panel(cfg.seeds, self.panel)}", flush=True)
+        if cfg.torch_threads is not None:
+            import torch
+
+            torch.set_num_threads(cfg.torch_threads)
         out = _prepare_output(cfg)
         config = self.run_config()
         if cfg.resume:
             stored = json.loads((out / "config.json").read_text())
-            if stored["measured"] != config["measured"] or stored["checkpoints"] != config["checkpoints"]:
-                changed = sorted(k for k in set(stored["measured"]) | set(config["measured"])
-                                 if stored["measured"].get(k) != config["measured"].get(k))
+            # A setting newer than the stored run, at its default, is what that run did.
+            defaults = _defaults()
+            measured = {k: v for k, v in config["measured"].items() if k in stored["measured"] or v != defaults.get(k)}
+            if stored["measured"] != measured or stored["checkpoints"] != config["checkpoints"]:
+                changed = sorted(k for k in set(stored["measured"]) | set(measured)
+                                 if stored["measured"].get(k) != measured.get(k))
                 if stored["checkpoints"] != config["checkpoints"]:
                     changed.append("checkpoints (content hash)")
                 raise EvaluationError(
@@ -283,55 +300,49 @@ class Harness:
         progress = tqdm(total=total, initial=sum(_part_name(p, q, s) in done for p, q in jobs for s in self.panel),
                         desc="lerobot-diffuser-eval", unit="episode")
         running = {"success": 0, "collided": 0, "n": 0}
+        pending = []
+        for policy, perturbation in jobs:
+            todo = [s for s in self.panel if _part_name(policy, perturbation, s) not in done]
+            key = f"{policy}|{perturbation.name}"
+            if key in config["not_applicable"]:
+                progress.update(len(todo))
+                continue
+            if not todo:
+                continue
+            reason = self._not_applicable(policy, perturbation)
+            if reason is not None:  # known before building anything
+                config["not_applicable"][key] = reason
+                self._write_config(out, config)
+                progress.update(len(todo))
+                continue
+            pending.append((policy, perturbation, todo))
+
+        def record(policy, perturbation, info, reason, n_todo) -> None:
+            key = f"{policy}|{perturbation.name}"
+            if reason is not None:
+                config["not_applicable"][key] = reason
+                progress.update(n_todo)
+            else:
+                config["policy_info"][policy] = info
+            self._write_config(out, config)
+
+        def on_episode(key, rows) -> None:
+            running["n"] += 1
+            running["success"] += any(r["success"] for r in rows)
+            running["collided"] += any(bool(r["collision"]) for r in rows)
+            progress.update(1)
+            progress.set_postfix(row=key, success=f"{running['success'] / running['n']:.0%}",
+                                 collided=f"{running['collided'] / running['n']:.0%}")
+
         try:
-            for policy, perturbation in jobs:
-                todo = [s for s in self.panel if _part_name(policy, perturbation, s) not in done]
-                key = f"{policy}|{perturbation.name}"
-                if key in config["not_applicable"]:
-                    progress.update(len(todo))
-                    continue
-                if not todo:
-                    continue
-                reason = self._not_applicable(policy, perturbation)
-                if reason is not None:  # known before building anything
-                    config["not_applicable"][key] = reason
-                    self._write_config(out, config)
-                    progress.update(len(todo))
-                    continue
-                env = self.make_env(perturbation)
-                try:
-                    agent = None
-                    try:
-                        agent = self.make_agent(policy, perturbation, env.action_space.shape[0])
-                    except (ValueError, TypeError) as error:
-                        if isinstance(error, EvaluationError) or not perturbation.policy_overrides():
-                            raise
-                        reason = f"the policy's config rejects {perturbation.name}: {error}"
-                    if agent is not None:
-                        reason = check_applicable(perturbation, agent.kind, self.env_task, agent.has_camera, agent.config_fields)
+            if cfg.workers > 1:
+                self._run_parallel(pending, out, progress, record)
+            else:
+                for policy, perturbation, todo in pending:
+                    info, reason = self.run_job(policy, perturbation, todo, out, logger, on_episode,
+                                                on_agent=lambda info, p=policy, q=perturbation: record(p, q, info, None, 0))
                     if reason is not None:
-                        config["not_applicable"][key] = reason
-                        self._write_config(out, config)
-                        progress.update(len(todo))
-                        continue
-                    config["policy_info"][policy] = _policy_info(agent)
-                    self._write_config(out, config)
-                    for seed in todo:
-                        rows = self.run_episode(agent, env, policy, perturbation, seed, logger)
-                        # Written whole, then renamed: an interrupt mid-write leaves no part that --resume would trust.
-                        part = out / PARTS / _part_name(policy, perturbation, seed)
-                        pd.DataFrame(rows).to_parquet(part.with_suffix(".partial"))
-                        part.with_suffix(".partial").replace(part)
-                        running["n"] += 1
-                        running["success"] += any(r["success"] for r in rows)
-                        running["collided"] += any(bool(r["collision"]) for r in rows)
-                        progress.update(1)
-                        progress.set_postfix(
-                            row=key, success=f"{running['success'] / running['n']:.0%}",
-                            collided=f"{running['collided'] / running['n']:.0%}",
-                        )
-                finally:
-                    env.close()
+                        record(policy, perturbation, None, reason, len(todo))
         except KeyboardInterrupt:
             progress.close()
             if logger is not None:
@@ -346,6 +357,70 @@ class Harness:
             logger.close()
         return finalize(out)
 
+    def run_job(self, policy: str, perturbation: Perturbation, todo: list[int], out: Path, logger=None,
+                on_episode=None, on_agent=None) -> tuple[dict | None, str | None]:
+        """Every seed of `todo` for one policy under one perturbation, each episode's trace written to
+        parts/ as it finishes. Returns (policy info, None), or (None, why it is n/a) when the policy
+        turned out not to take the perturbation. `on_agent(info)` runs once the agent is built."""
+        import pandas as pd
+
+        key = f"{policy}|{perturbation.name}"
+        env = self.make_env(perturbation)
+        try:
+            try:
+                agent = self.make_agent(policy, perturbation, env.action_space.shape[0])
+            except (ValueError, TypeError) as error:
+                if isinstance(error, EvaluationError) or not perturbation.policy_overrides():
+                    raise
+                return None, f"the policy's config rejects {perturbation.name}: {error}"
+            reason = check_applicable(perturbation, agent.kind, self.env_task, agent.has_camera, agent.config_fields)
+            if reason is not None:
+                return None, reason
+            info = _policy_info(agent)
+            if on_agent is not None:
+                on_agent(info)
+            for seed in todo:
+                rows = self.run_episode(agent, env, policy, perturbation, seed, logger)
+                # Written whole, then renamed: an interrupt mid-write leaves no part that --resume would trust.
+                part = out / PARTS / _part_name(policy, perturbation, seed)
+                pd.DataFrame(rows).to_parquet(part.with_suffix(".partial"))
+                part.with_suffix(".partial").replace(part)
+                if on_episode is not None:
+                    on_episode(key, rows)
+            return info, None
+        finally:
+            env.close()
+
+    def _run_parallel(self, pending, out: Path, progress, record) -> None:
+        """The jobs in `--workers` processes, one (policy, perturbation) job at a time each; the
+        progress bar follows the parts as they are written."""
+        import multiprocessing
+
+        context = multiprocessing.get_context("spawn")  # a fresh interpreter: no forked MuJoCo / torch state
+        seen = len(list((out / PARTS).glob("*.parquet")))
+        pool = context.Pool(self.cfg.workers, maxtasksperchild=1)
+        try:
+            results = [
+                (policy, perturbation, len(todo),
+                 pool.apply_async(_job_in_worker, (self.cfg, self.checkpoints, policy, perturbation.name, todo, str(out))))
+                for policy, perturbation, todo in pending
+            ]
+            unfinished = list(results)
+            while unfinished:
+                time.sleep(0.5)
+                now = len(list((out / PARTS).glob("*.parquet")))
+                progress.update(now - seen)
+                seen = now
+                for item in [r for r in unfinished if r[3].ready()]:
+                    policy, perturbation, n_todo, result = item
+                    info, reason = result.get()  # re-raises a worker's error here
+                    record(policy, perturbation, info, reason, n_todo)
+                    unfinished.remove(item)
+            pool.close()
+        finally:
+            pool.terminate()
+            pool.join()
+
     def _not_applicable(self, policy: str, perturbation: Perturbation) -> str | None:
         source = self.checkpoints[policy]
         kind = source.get("builtin", "lerobot")
@@ -356,6 +431,26 @@ class Harness:
     @staticmethod
     def _write_config(out: Path, config: dict) -> None:
         (out / "config.json").write_text(json.dumps(config, indent=1, default=str))
+
+
+def _defaults() -> dict:
+    """The default of every EvalConfig field that has one (what an older artifact ran with)."""
+    return {f.name: f.default for f in dataclasses.fields(EvalConfig) if f.default is not dataclasses.MISSING}
+
+
+def _job_in_worker(cfg: EvalConfig, checkpoints: dict, policy: str, perturbation_name: str, todo: list[int], out: str):
+    """One job in a worker process of `--workers`: the harness without its start-up checks (the
+    parent made them), with the run's torch threads, as the parent's own loop uses."""
+    import signal
+
+    import torch
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides what an interrupt ends
+    if cfg.torch_threads is not None:
+        torch.set_num_threads(cfg.torch_threads)
+    logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
+    harness = Harness.for_jobs(cfg, checkpoints)
+    return harness.run_job(policy, parse_perturbation(perturbation_name), todo, Path(out))
 
 
 def _policy_info(agent) -> dict:
