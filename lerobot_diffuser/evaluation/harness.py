@@ -13,8 +13,9 @@ The artifact (`--output_dir`), everything needed to rerun or re-report:
     rollouts.rrd      with --rerun=true: camera, states, actions, every candidate plan by verdict
     parts/            one parquet per finished episode (what --resume skips)
 
-Episodes run one after another in this process: with a CPU-sized checkpoint an ObstacleReach
-episode takes one to a few seconds here, so a 50-seed panel of one policy takes minutes.
+Episodes run one after another in a process (with --workers=N, N processes take the jobs, one
+policy x perturbation each): with a CPU-sized checkpoint an ObstacleReach episode takes one to a
+few seconds here, so a 50-seed panel of one policy takes minutes.
 """
 
 
