@@ -96,7 +96,7 @@ def _plan_in_force(rows: list[dict], step: int) -> dict | None:
 
 
 @failure_rule
-class Exception_:
+class EpisodeError:
     def __call__(self, summary, rows, ctx) -> Verdict:
         if not summary["error"]:
             return None
