@@ -19,7 +19,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
     a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
     each control step k from the *observed* state s_k and the plan's state s_{k+1} (as Ajay et al.
-    evaluate); after `n_action_steps` (<= horizon - 1) such steps it replans.
+    evaluate); after `n_action_steps` (<= horizon - 1; default 2, where Diffuser's is 8) such steps
+    it replans: replanning more often cut its collisions on the validation panel (docs/RESULTS.md).
     Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 
@@ -72,6 +73,8 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
+    # Planned steps executed before replanning, each from the observed state (<= horizon - 1); 2 = replanning at 10 Hz at 20 Hz control, chosen on the validation panel (the reference replans every step) (default 2).
+    n_action_steps: int = 2
     # What the U-Net predicts: "sample" (the clean states; learns faster, see the docstring) or "epsilon" (the noise, as the paper) (default "sample").
     prediction_type: str = "sample"
     # Clip predicted clean states to the normalised range [-1, 1].
