@@ -135,8 +135,9 @@ def dataset_features(env_cfg: RobosuiteEnvConfig, use_videos: bool) -> dict:
                 "names": ["height", "width", "channels"],
             }
     features[OBS_STATE] = {"dtype": "float32", "shape": (len(STATE_NAMES),), "names": list(STATE_NAMES)}
-    env_names = get_task(env_cfg.task).env_state_names
-    features[OBS_ENV_STATE] = {"dtype": "float32", "shape": (len(env_names),), "names": list(env_names)}
+    if env_cfg.privileged_state:
+        env_names = get_task(env_cfg.task).env_state_names
+        features[OBS_ENV_STATE] = {"dtype": "float32", "shape": (len(env_names),), "names": list(env_names)}
     act_names = ACTION_NAMES[env_cfg.controller]
     features[ACTION] = {"dtype": "float32", "shape": (len(act_names),), "names": list(act_names)}
     for key, dtype in (("next.reward", "float32"), ("next.done", "bool"), ("next.success", "bool"), ("next.collision", "bool")):
@@ -257,13 +258,14 @@ def run_episode(env, expert, dataset: LeRobotDataset | None, seed: int, episode_
     task = env.unwrapped.task_description
     total, length = 0.0, 0
     while True:
-        action = expert.act(obs)
+        action = expert.act(env.unwrapped.with_environment_state(obs))
         next_obs, reward, terminated, truncated, info = env.step(action)
         done = terminated or truncated
         if dataset is not None:
             frame = {f"{OBS_IMAGES}.{cam}": img for cam, img in obs.get("pixels", {}).items()}
             frame[OBS_STATE] = obs["agent_pos"]
-            frame[OBS_ENV_STATE] = obs["environment_state"]
+            if "environment_state" in obs:
+                frame[OBS_ENV_STATE] = obs["environment_state"]
             frame[ACTION] = action.astype(np.float32)
             frame["next.reward"] = np.array([reward], dtype=np.float32)
             frame["next.done"] = np.array([done])

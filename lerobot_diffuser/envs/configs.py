@@ -49,7 +49,9 @@ class RobosuiteEnvConfig(EnvConfig):
     episode_length: int = 200
     # "pixels_agent_pos" (cameras + state) or "state" (no rendering at all).
     obs_type: str = "pixels_agent_pos"
-    # Comma-separated robosuite camera names; each becomes observation.images.<name>.
+    # Put the task's privileged scene state (target / object and obstacle positions) into the observation as observation.environment_state; false keeps only the cameras and the robot's proprioception (needs obs_type=pixels_agent_pos). Scripted experts, mpc and the collision filter still read the scene from the simulator.
+    privileged_state: bool = True
+    # Comma-separated robosuite camera names; each becomes observation.images.<name> (robomimic's pair: agentview,robot0_eye_in_hand).
     camera_name: str = "agentview"
     # Camera frame height in pixels.
     observation_height: int = 84
@@ -82,14 +84,22 @@ class RobosuiteEnvConfig(EnvConfig):
         ):
             if value not in choices:
                 raise ValueError(f"{name}={value!r} is not supported; expected one of {', '.join(choices)}.")
+        if not self.privileged_state and self.obs_type != "pixels_agent_pos":
+            raise ValueError(
+                f"--env.privileged_state=false with --env.obs_type={self.obs_type!r} leaves the policy only the robot's "
+                "own state; pass --env.obs_type=pixels_agent_pos so that the cameras show the scene."
+            )
         if self.episode_length < 1:
             raise ValueError(f"--env.episode_length={self.episode_length} must be at least 1.")
         self.features = {
             ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(len(ACTION_NAMES[self.controller]),)),
             "agent_pos": PolicyFeature(type=FeatureType.STATE, shape=(len(STATE_NAMES),)),
-            "environment_state": PolicyFeature(type=FeatureType.ENV, shape=(len(get_task(self.task).env_state_names),)),
         }
-        self.features_map = {ACTION: ACTION, "agent_pos": OBS_STATE, "environment_state": OBS_ENV_STATE}
+        self.features_map = {ACTION: ACTION, "agent_pos": OBS_STATE}
+        if self.privileged_state:
+            n_env = len(get_task(self.task).env_state_names)
+            self.features["environment_state"] = PolicyFeature(type=FeatureType.ENV, shape=(n_env,))
+            self.features_map["environment_state"] = OBS_ENV_STATE
         if self.obs_type == "pixels_agent_pos":
             for cam in self.cameras:
                 key = f"pixels/{cam}"
@@ -122,6 +132,7 @@ class RobosuiteEnvConfig(EnvConfig):
     def gym_kwargs(self) -> dict:
         return {
             "obs_type": self.obs_type,
+            "privileged_state": self.privileged_state,
             "camera_name": self.camera_name,
             "observation_height": self.observation_height,
             "observation_width": self.observation_width,

@@ -103,6 +103,7 @@ class RobosuiteGymEnv(gym.Env):
         collision_penalty: float = 0.1,
         render_mode: str | None = "rgb_array",
         distractor: bool = False,
+        privileged_state: bool = True,
     ):
         super().__init__()
         _check_choice("task", task, TASKS)
@@ -117,6 +118,12 @@ class RobosuiteGymEnv(gym.Env):
         self._task = get_task(task)
         self.task_description = self._task.description
         self.obs_type = obs_type
+        if not privileged_state and obs_type != "pixels_agent_pos":
+            raise ValueError(
+                f"privileged_state=False with obs_type={obs_type!r} leaves only the robot's own state; "
+                "use obs_type='pixels_agent_pos' so that the cameras show the scene."
+            )
+        self.privileged_state = privileged_state
         self.camera_names = [c.strip() for c in camera_name.split(",") if c.strip()]
         if obs_type == "pixels_agent_pos" and not self.camera_names:
             raise ValueError("obs_type='pixels_agent_pos' needs at least one camera in camera_name (e.g. 'agentview').")
@@ -166,8 +173,10 @@ class RobosuiteGymEnv(gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(action_dim,), dtype=np.float32)
         obs_spaces = {
             "agent_pos": spaces.Box(-np.inf, np.inf, shape=(len(STATE_NAMES),), dtype=np.float32),
-            "environment_state": spaces.Box(-np.inf, np.inf, shape=(len(self._task.env_state_names),), dtype=np.float32),
         }
+        if privileged_state:
+            n_env = len(self._task.env_state_names)
+            obs_spaces["environment_state"] = spaces.Box(-np.inf, np.inf, shape=(n_env,), dtype=np.float32)
         if obs_type == "pixels_agent_pos":
             image = spaces.Box(0, 255, shape=(observation_height, observation_width, 3), dtype=np.uint8)
             obs_spaces["pixels"] = spaces.Dict({cam: image for cam in self.camera_names})
@@ -223,8 +232,10 @@ class RobosuiteGymEnv(gym.Env):
             quat = -quat
         fingers = raw["robot0_gripper_qpos"]
         state = np.concatenate([raw["robot0_eef_pos"], quat, [fingers[0] - fingers[1]]]).astype(np.float32)
-        env_state = self._task.environment_state(raw)
-        obs = {"agent_pos": state, "environment_state": env_state.astype(np.float32)}
+        self._environment_state = self._task.environment_state(raw).astype(np.float32)
+        obs = {"agent_pos": state}
+        if self.privileged_state:
+            obs["environment_state"] = self._environment_state.copy()
         self._frames = {}
         if self.obs_type == "pixels_agent_pos":
             self._frames = {cam: self._render(cam) for cam in self.camera_names}
@@ -235,6 +246,18 @@ class RobosuiteGymEnv(gym.Env):
         if self._camera is None:
             self._camera = CameraRenderer(*self._camera_args)
         return self._camera.render(camera)
+
+    def environment_state(self) -> np.ndarray:
+        """The task's scene state at the last observation (what observation.environment_state holds
+        when privileged_state is on), for scripted experts and mpc, which may read the scene whatever
+        the policy observes."""
+        return self._environment_state.copy()
+
+    def with_environment_state(self, observation: dict) -> dict:
+        """`observation` with the scene state added if it was left out (privileged_state=False)."""
+        if "environment_state" in observation:
+            return observation
+        return {**observation, "environment_state": self.environment_state()}
 
     def scene_info(self) -> dict[str, np.ndarray]:
         """Privileged geometry for scripted experts (never part of what a policy observes)."""

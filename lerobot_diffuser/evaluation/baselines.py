@@ -89,7 +89,7 @@ class MPCAgent:
         self._previous_pos = pos
         self._half = np.asarray(env.scene_info()["obstacle_half_size"], dtype=float)
         if not self._queue:
-            env_state = np.asarray(observation["environment_state"], dtype=float)
+            env_state = np.asarray(env.with_environment_state(observation)["environment_state"], dtype=float)
             self._plan(pos, velocity, target=env_state[:3], obstacle=env_state[3:6])
         else:
             self.last_plan = None
@@ -185,4 +185,4 @@ class ExpertAgent:
         return False
 
     def act(self, observation: dict, env) -> np.ndarray:
-        return self.expert.act(observation)
+        return self.expert.act(env.with_environment_state(observation))
