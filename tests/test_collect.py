@@ -155,7 +155,7 @@ def test_bad_input_names_the_flag_and_the_choices():
         ExpertConfig(noise_std=-1.0)
 
 
-@pytest.mark.parametrize("task", ["ObstacleReach", "Lift"])
+@pytest.mark.parametrize("task", ["ObstacleReach", "Lift", "EdgeGrasp"])
 def test_expert_succeeds_on_most_seeds(task):
     env = make_robosuite_env(RobosuiteEnvConfig(task=task, obs_type="state", episode_length=120))
     expert = make_expert(task, ExpertConfig())
@@ -175,7 +175,7 @@ def test_expert_succeeds_on_most_seeds(task):
     assert len(modes) >= 2, "the expert should not demonstrate one mode only"
 
 
-@pytest.mark.parametrize("task", ["ObstacleReach", "Lift"])
+@pytest.mark.parametrize("task", ["ObstacleReach", "Lift", "EdgeGrasp"])
 def test_modes_follow_the_documented_proportions(task):
     env = make_robosuite_env(RobosuiteEnvConfig(task=task, obs_type="state"))
     try:

@@ -12,12 +12,14 @@ import torch
 from lerobot_diffuser.data.experts import ExpertConfig, make_expert
 from lerobot_diffuser.envs import RobosuiteEnvConfig, make_robosuite_env
 
-TASKS = ["ObstacleReach", "Lift"]
+TASKS = ["ObstacleReach", "Lift", "EdgeGrasp"]
 DATASET_KEYS = {
     "ObstacleReach": {"observation.images.agentview": (3, 84, 84), "observation.state": (8,),
                       "observation.environment_state": (6,)},
     "Lift": {"observation.images.agentview": (3, 84, 84), "observation.state": (8,),
              "observation.environment_state": (7,)},
+    "EdgeGrasp": {"observation.images.agentview": (3, 84, 84), "observation.state": (8,),
+                  "observation.environment_state": (6,)},
 }
 
 
@@ -55,7 +57,7 @@ def test_lerobot_sees_exactly_the_dataset_keys(task):
         assert {k: tuple(v.shape[1:]) for k, v in batch.items()} == DATASET_KEYS[task]
         assert batch["observation.images.agentview"].dtype == torch.float32
         assert vec.call("_max_episode_steps")[0] == 5
-        assert "obstacle" in vec.call("task_description")[0] or task == "Lift"
+        assert any(word in vec.call("task_description")[0] for word in ("obstacle", "cube"))
     finally:
         vec.close()
 
@@ -220,5 +222,58 @@ def test_straight_push_collides_and_clear_path_does_not():
         reward, info, terminated = clear[-1]
         assert info["is_success"] and terminated and info["n_collisions"] == 0
         assert reward == pytest.approx(weights.success_reward - weights.time_penalty)
+    finally:
+        env.close()
+
+
+def test_edge_grasp_layout_within_documented_ranges_and_the_platform_height_varies(envs):
+    env = envs["EdgeGrasp"]
+    layout = env.unwrapped.robosuite_env.layout
+    tops = []
+    for seed in range(6):
+        obs, _ = env.reset(seed=seed)
+        scene = env.unwrapped.scene_info()
+        top = float(scene["obstacle_top"])
+        tops.append(top)
+        assert layout.table_height + layout.platform_height[0] <= top <= layout.table_height + layout.platform_height[1]
+        gripper = obs["agent_pos"][:3]
+        assert layout.start_x[0] - 2e-3 <= gripper[0] <= layout.start_x[1] + 2e-3
+        assert layout.start_z_low - 2e-3 <= gripper[2] <= top - layout.start_below_top + 2e-3  # below the edge
+        cube = scene["cube_pos"]
+        near_edge = scene["obstacle_pos"][0] - scene["obstacle_half_size"][0]
+        assert layout.cube_inset[0] - 1e-3 <= cube[0] - near_edge <= layout.cube_inset[1] + 1e-3
+        assert cube[2] == pytest.approx(top + layout.cube_half_size, abs=2e-3)  # resting on the top
+        np.testing.assert_allclose(obs["environment_state"][:3], cube, atol=1e-6)
+        np.testing.assert_allclose(obs["environment_state"][3:], [near_edge, scene["obstacle_pos"][1], top], atol=1e-6)
+    assert max(tops) - min(tops) > 0.03, "one memorised height would do"
+
+
+def _run_edge_grasp(env, seed, mode, steps=150):
+    expert = make_expert("EdgeGrasp", ExpertConfig(noise_std=0.0))
+    obs, _ = env.reset(seed=seed)
+    expert.reset(env.unwrapped.scene_info(), np.random.default_rng(seed), mode=mode)
+    infos = []
+    for _ in range(steps):
+        obs, _, terminated, _, info = env.step(expert.act(obs))
+        infos.append(info)
+        if terminated:
+            break
+    return infos, obs
+
+
+def test_edge_grasp_shortest_path_clips_the_edge_and_rising_first_does_not():
+    env = make_robosuite_env(RobosuiteEnvConfig(task="EdgeGrasp", obs_type="state"))
+    try:
+        clipped = [_run_edge_grasp(env, seed, "clip")[0] for seed in range(4)]
+        assert any(info["collision"] for infos in clipped for info in infos), "the straight line never touched the platform"
+        assert all(infos[-1]["is_success"] for infos in clipped), "clipping demonstrations should still succeed"
+        above = [_run_edge_grasp(env, seed, "above")[0] for seed in range(4)]
+        assert not any(info["collision"] for infos in above for info in infos)
+        assert all(infos[-1]["is_success"] for infos in above)
+        assert np.mean([len(i) for i in clipped]) < np.mean([len(i) for i in above]), "the clipping path is the shorter"
+
+        # Success is a held lift: the grasp that never lifts (first steps of the above mode) is not one.
+        infos, obs = _run_edge_grasp(env, 0, "above", steps=30)
+        assert not any(info["is_success"] for info in infos)
     finally:
         env.close()

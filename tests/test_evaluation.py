@@ -154,6 +154,16 @@ def test_mpc_reaches_the_target_on_most_seeds(tmp_path):
     assert rows["expert|none"]["success_rate"]["value"] >= 0.75
 
 
+def test_edge_grasp_expert_row_and_mpc_not_applicable_with_its_reason(tmp_path):
+    out = tmp_path / "edge"
+    run_cli("lerobot-diffuser-eval", "--env.type=robosuite", "--env.task=EdgeGrasp", "--env.obs_type=state",
+            "--policies={mpc: builtin, expert: builtin}", "--seeds=[100,101]", f"--output_dir={out}")
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["rows"]["expert|none"]["success_rate"]["value"] == 1.0
+    assert "EdgeGrasp" in metrics["not_applicable"]["mpc|none"]
+    assert "mpc" not in {key.split("|")[0] for key in metrics["rows"]}
+
+
 def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):
     """Any env LeRobot makes: pusht has success but no collision signal, so collision metrics are n/a."""
     run_cli("lerobot-train", *train_args("decision_diffuser", pusht_state_dataset, tmp_path / "train", 2))

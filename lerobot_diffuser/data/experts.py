@@ -27,6 +27,19 @@ approached from different sides; gripper orientation is the home top-down one th
     far_side   0.33  come down 10 cm beyond the cube, slide back in along -x
 
 then close the gripper, wait for the fingers to settle and lift 15 cm.
+
+EdgeGrasp modes (the cube rests on a raised platform; the start is in front of and below its top
+edge, so the straight line to the grasp crosses that edge):
+
+    above        0.30  rise 4-7 cm above the platform's top, cross to above the cube, descend
+    above_left   0.20  rise while swinging 8-12 cm to +y, then come in over the cube
+    above_right  0.20  same to -y
+    clip         0.15  straight line to the pre-grasp above the cube: it hits the platform's
+                       near face, stalls, then climbs over the edge (collides, slowest)
+    graze        0.15  an "above" path without clearance (fingertips 1-6 mm below the top):
+                       the fingertips scrape the near top edge (collides, fast)
+
+then grasp and lift as in Lift.
 """
 
 from __future__ import annotations
@@ -181,6 +194,8 @@ class ObstacleReachExpert(ScriptedExpert):
 
 class LiftExpert(ScriptedExpert):
     task = "Lift"
+    # Height of the grip site above the cube's centre when the fingers close.
+    grasp_offset = 0.0
 
     def _plan(self, scene):
         cube = scene["cube_pos"]
@@ -204,7 +219,7 @@ class LiftExpert(ScriptedExpert):
                 self._phase = "descend"
             return self._command(pos, goal, GRIPPER_OPEN)
         if self._phase == "descend":
-            goal = cube.copy()
+            goal = cube + np.array([0.0, 0.0, self.grasp_offset])
             if np.linalg.norm(goal - pos) < 0.01:
                 self._phase = "grasp"
             return self._command(pos, goal, GRIPPER_OPEN)
@@ -215,6 +230,51 @@ class LiftExpert(ScriptedExpert):
                 self._lift_goal = pos + np.array([0.0, 0.0, 0.15])
             return self._command(pos, pos, GRIPPER_CLOSED)
         return self._command(pos, self._lift_goal, GRIPPER_CLOSED)
+
+
+class EdgeGraspExpert(LiftExpert):
+    task = "EdgeGrasp"
+    grasp_offset = 0.004  # keeps the fingertips off the platform's top
+
+    def _plan(self, scene):
+        rng = self._rng
+        start, cube = scene["start_pos"], scene["cube_pos"]
+        top = float(scene["obstacle_top"])
+        near_x = float(scene["obstacle_pos"][0] - scene["obstacle_half_size"][0])
+        above_cube = np.array([cube[0], cube[1], max(cube[2] + 0.08, top + _FINGERTIP_DEPTH + 0.05)])
+        self._top, self._above_cube = top, above_cube
+        if self.mode in ("above", "graze"):
+            clearance = rng.uniform(0.04, 0.07) if self.mode == "above" else rng.uniform(-0.006, -0.001)
+            z = top + _FINGERTIP_DEPTH + clearance
+            points = [np.array([start[0], start[1], z]), np.array([near_x + 0.01, cube[1], z]), above_cube]
+            if self.mode == "graze":  # level with the edge, then across it: the fingertips scrape its top
+                points = [np.array([near_x - 0.04, cube[1], z]), np.array([near_x + 0.03, cube[1], z]), above_cube]
+        elif self.mode in ("above_left", "above_right"):
+            side = 1.0 if self.mode == "above_left" else -1.0
+            z = top + _FINGERTIP_DEPTH + rng.uniform(0.05, 0.08)
+            y = cube[1] + side * rng.uniform(0.08, 0.12)
+            points = [np.array([near_x - 0.06, y, z]), np.array([cube[0], y, z]), above_cube]
+        else:  # clip: the shortest path, straight at the grasp
+            points = [cube + np.array([0.0, 0.0, self.grasp_offset])]
+        self._waypoints = _Waypoints(points, tolerance=0.015)
+        self._phase = "approach"
+        self._grasp_steps = 0
+        self._lift_goal = None
+        self._recovered = False
+        self._recent: list[np.ndarray] = []
+
+    def act(self, obs: dict) -> np.ndarray:
+        pos = np.asarray(obs["agent_pos"][:3], dtype=np.float64)
+        if self._phase == "approach" and not self._recovered:
+            self._recent.append(pos)
+            # Stalled against the platform (clip, sometimes graze): climb over the edge, then carry on.
+            if len(self._recent) > 8 and np.linalg.norm(self._recent[-1] - self._recent[-9]) < 0.01:
+                z = self._top + _FINGERTIP_DEPTH + 0.05
+                self._waypoints = _Waypoints(
+                    [np.array([pos[0] - 0.02, pos[1], z]), self._above_cube], tolerance=0.015
+                )
+                self._recovered = True
+        return super().act(obs)
 
 
 def make_expert(task: str, config: ExpertConfig, action_dim: int = 4) -> ScriptedExpert:

@@ -1,7 +1,7 @@
-"""robosuite tasks for LeRobot: `--env.type=robosuite --env.task=Lift|ObstacleReach`.
+"""robosuite tasks for LeRobot: `--env.type=robosuite --env.task=Lift|ObstacleReach|EdgeGrasp`.
 
 Importing this package registers the `robosuite` EnvConfig into LeRobot and the gymnasium ids
-`lerobot_diffuser/Lift-v0` and `lerobot_diffuser/ObstacleReach-v0`. robosuite and MuJoCo are
+`lerobot_diffuser/<task>-v0` of every registered task. robosuite and MuJoCo are
 imported only when an env is built (the gym entry point is a string), so LeRobot's plugin
 discovery stays cheap for commands that never touch these tasks.
 """

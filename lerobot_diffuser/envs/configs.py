@@ -37,11 +37,12 @@ def gym_id(task: str) -> str:
 @dataclass
 class RobosuiteEnvConfig(EnvConfig):
     """robosuite tasks (Panda, MuJoCo, rendered headless with MUJOCO_GL=egl): ObstacleReach (reach a
-    target behind an obstacle; envs/obstacle_reach.py) and Lift (robosuite's cube lift). Reward per
+    target behind an obstacle; envs/obstacle_reach.py), EdgeGrasp (grasp a cube from a raised platform whose
+    edge lies on the shortest path; envs/edge_grasp.py) and Lift (robosuite's cube lift). Reward per
     step: success_reward * success - time_penalty - collision_penalty * collision (envs/reward.py).
     """
 
-    # The task: ObstacleReach or Lift.
+    # The task: ObstacleReach, EdgeGrasp or Lift.
     task: str | None = "ObstacleReach"
     # Control frequency in Hz (robosuite's control_freq); also the dataset's fps.
     fps: int = 20
@@ -67,7 +68,7 @@ class RobosuiteEnvConfig(EnvConfig):
     success_reward: float = 1.0
     # Reward subtracted on every step.
     time_penalty: float = 0.01
-    # Reward subtracted on a step with a collision (ObstacleReach: robot-obstacle, Lift: robot-table contact).
+    # Reward subtracted on a step with a collision (ObstacleReach: robot-obstacle, EdgeGrasp: robot-platform or robot-table, Lift: robot-table contact).
     collision_penalty: float = 0.1
     # Filled from obs_type, camera_name and the frame size; not a flag to set.
     features: dict[str, PolicyFeature] = field(default_factory=dict)

@@ -189,13 +189,17 @@ class ObstacleReach(ContactMonitorMixin, ManipulationEnv):
             self._sample_layout()
             self.robots[0].init_qpos = self._solve_start_qpos(self.start_pos)
             self.robots[0].reset(deterministic=False)
+        self._place_scene()
+        self.sim.forward()
+
+    def _place_scene(self) -> None:
+        """Put the sampled layout into the model (after the robot's reset, before sim.forward)."""
         model = self.sim.model._model
         self._set_obstacle_size(np.array(self.layout.obstacle_half_size))  # undo an earlier obstacle_scale
         model.body_pos[self.obstacle_body_id] = self.obstacle_pos
         model.body_pos[self.target_body_id] = self.target_pos
         if self.distractor_body_id is not None:
             model.body_pos[self.distractor_body_id] = self.distractor_pos
-        self.sim.forward()
 
     def _set_obstacle_size(self, half_size: np.ndarray) -> None:
         model = self.sim.model._model

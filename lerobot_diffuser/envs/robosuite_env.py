@@ -1,4 +1,4 @@
-"""A gymnasium env around robosuite's Lift and our ObstacleReach, shaped for LeRobot.
+"""A gymnasium env around robosuite's Lift and our ObstacleReach and EdgeGrasp, shaped for LeRobot.
 
 Observation (a dict; `lerobot.envs.utils.preprocess_observation` maps it onto LeRobot keys):
 
@@ -12,6 +12,9 @@ Observation (a dict; `lerobot.envs.utils.preprocess_observation` maps it onto Le
     "environment_state": float32                    -> observation.environment_state
         Lift (7,): cube position (3) and quaternion (x, y, z, w; w >= 0)
         ObstacleReach (6,): target centre (3) and obstacle centre (3)
+        EdgeGrasp (6,): cube centre (3) and the platform's near top edge (x of the near face, y of
+            the centre, z of the top)
+    Left out with privileged_state=False (the policy then sees the scene only in its cameras).
 
 Action: robosuite's delta OSC command in [-1, 1], robot-base frame (= world axes for these
 scenes). `OSC_POSITION` (default) gives (4,) = [dx, dy, dz, gripper]; each unit of dx/dy/dz moves
@@ -79,7 +82,7 @@ def _global_numpy_seed(seed: int):
 
 
 class RobosuiteGymEnv(gym.Env):
-    """gymnasium env for `task` in {"Lift", "ObstacleReach"}; build it with `gym.make` or directly.
+    """gymnasium env for a registered task (envs/tasks.py: Lift, ObstacleReach, EdgeGrasp); build it with `gym.make` or directly.
 
     Time limits come from gymnasium's TimeLimit wrapper (`gym.make(..., max_episode_steps=N)`):
     `lerobot-eval` reads `_max_episode_steps` from it.

@@ -117,3 +117,30 @@ class LiftTask(Task):
         from lerobot_diffuser.data.experts import LiftExpert
 
         return LiftExpert(config, action_dim=action_dim)
+
+
+@register_task
+class EdgeGraspTask(Task):
+    name = "EdgeGrasp"
+    description = "Pick up the red cube from the raised platform and lift it without touching the platform or the table."
+    env_state_names = ["cube_x", "cube_y", "cube_z", "platform_edge_x", "platform_y", "platform_top_z"]
+    collision_meaning = "robot-platform or robot-table contact"
+    scene_perturbations = ("distractor",)
+    default_proportions = {"above": 0.30, "above_left": 0.20, "above_right": 0.20, "clip": 0.15, "graze": 0.15}
+    colliding_modes = frozenset({"clip", "graze"})
+
+    def make_robosuite_env(self, task_reward, distractor, **robosuite_kwargs):
+        from lerobot_diffuser.envs.edge_grasp import EdgeGrasp
+
+        return EdgeGrasp(task_reward=task_reward, distractor=distractor, **robosuite_kwargs)
+
+    def environment_state(self, raw):
+        return np.concatenate([raw["cube_pos"], raw["platform_edge"]])
+
+    def scene_info(self, robosuite_env):
+        return dict(robosuite_env.scene_info())
+
+    def make_expert(self, config, action_dim):
+        from lerobot_diffuser.data.experts import EdgeGraspExpert
+
+        return EdgeGraspExpert(config, action_dim=action_dim)

@@ -39,6 +39,7 @@ from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig
 from lerobot_diffuser.evaluation.panel import SEEDS_FLAG, check_disjoint, describe_panel, parse_seed_panel, raw_seed_spec
 from lerobot_diffuser.evaluation.perturbations import Perturbation, check_applicable, parse_perturbation
 from lerobot_diffuser.evaluation.trace import jsonable, plan_fields, step_row
+from lerobot_diffuser.envs.tasks import TASKS
 
 PARTS = "parts"
 # Flags that do not change what is measured; everything else must match for --resume.
@@ -147,7 +148,8 @@ class Harness:
 
         for name, source in self.checkpoints.items():
             if source.get("builtin") == "mpc":
-                MPCAgent(self.cfg.mpc, self.env_task)
+                if self.env_task not in TASKS or TASKS[self.env_task].has_mpc_model:  # else n/a, with the reason
+                    MPCAgent(self.cfg.mpc, self.env_task)
             elif source.get("builtin") == "expert":
                 ExpertAgent(self.cfg.expert, self.env_task, self.cfg.env.features["action"].shape[0])
             else:
@@ -427,6 +429,10 @@ class Harness:
         kind = source.get("builtin", "lerobot")
         if kind == "lerobot":
             return None  # decided once the policy is loaded (its config and cameras)
+        if kind == "mpc" and self.env_task in TASKS and not TASKS[self.env_task].has_mpc_model:
+            modelled = ", ".join(name for name, task in sorted(TASKS.items()) if task.has_mpc_model)
+            return (f"mpc: builtin has a kinematic model of {modelled} only; {self.env_task} needs a model "
+                    "of the grasp's contacts, which it does not have")
         return check_applicable(perturbation, kind, self.env_task, False, set())
 
     @staticmethod
