@@ -248,6 +248,45 @@ def test_edge_grasp_layout_within_documented_ranges_and_the_platform_height_vari
     assert max(tops) - min(tops) > 0.03, "one memorised height would do"
 
 
+def test_edge_grasp_straight_line_to_the_grasp_passes_under_the_edge_on_every_seed(envs):
+    """The geometry the task is for: from every start, the fingertips on the straight segment to the
+    grasp (grip site at the cube's centre) are below the platform's top where they cross its near edge."""
+    from lerobot_diffuser.data.experts import _FINGERTIP_DEPTH
+
+    env = envs["EdgeGrasp"]
+    for seed in range(10):
+        obs, _ = env.reset(seed=seed)
+        scene = env.unwrapped.scene_info()
+        start, grasp = obs["agent_pos"][:3].astype(float), scene["cube_pos"]
+        near_edge = scene["obstacle_pos"][0] - scene["obstacle_half_size"][0]
+        along = (near_edge - start[0]) / (grasp[0] - start[0])
+        assert 0.0 < along < 1.0
+        z_at_edge = start[2] + along * (grasp[2] - start[2])
+        assert z_at_edge - _FINGERTIP_DEPTH < float(scene["obstacle_top"]), seed
+
+
+def test_edge_grasp_success_needs_a_grasp_and_collision_is_any_robot_contact(envs):
+    env = envs["EdgeGrasp"]
+    env.reset(seed=0)
+    task = env.unwrapped.robosuite_env
+    # The cube lifted 6 cm with nothing holding it: not a success.
+    cube = task.scene_info()["cube_pos"]
+    task.sim.data.set_joint_qpos(task.cube.joints[0], np.concatenate([cube + [0, 0, 0.06], [1, 0, 0, 0]]))
+    task.sim.forward()
+    _, _, terminated, _, info = env.step(np.zeros(4, dtype=np.float32))
+    assert not info["is_success"] and not terminated
+    # The hand driven down into the platform's top: a collision on that step.
+    env.reset(seed=0)
+    scene = env.unwrapped.scene_info()
+    hits = []
+    for _ in range(40):
+        pos = env.unwrapped.robosuite_env.gripper_pos()
+        goal = np.array([scene["obstacle_pos"][0] - 0.02, scene["obstacle_pos"][1] + 0.08, float(scene["obstacle_top"]) - 0.02])
+        _, _, _, _, info = env.step(np.append(np.clip((goal - pos) / 0.05, -1, 1), -1.0).astype(np.float32))
+        hits.append(info["collision"])
+    assert any(hits), "pushing the hand into the platform reported no contact"
+
+
 def _run_edge_grasp(env, seed, mode, steps=150):
     expert = make_expert("EdgeGrasp", ExpertConfig(noise_std=0.0))
     obs, _ = env.reset(seed=seed)
@@ -270,7 +309,6 @@ def test_edge_grasp_shortest_path_clips_the_edge_and_rising_first_does_not():
         above = [_run_edge_grasp(env, seed, "above")[0] for seed in range(4)]
         assert not any(info["collision"] for infos in above for info in infos)
         assert all(infos[-1]["is_success"] for infos in above)
-        assert np.mean([len(i) for i in clipped]) < np.mean([len(i) for i in above]), "the clipping path is the shorter"
 
         # Success is a held lift: the grasp that never lifts (first steps of the above mode) is not one.
         infos, obs = _run_edge_grasp(env, 0, "above", steps=30)

@@ -134,6 +134,8 @@ def test_interrupted_run_leaves_an_artifact_and_resume_completes_it(reach_checkp
         (["--seeds=0:2"], "were used to collect the training data"),
         (["--env.task=Lift"], "observation.environment_state is (6,) in the checkpoint but (7,) in the env"),
         (["--perturbations=[warp_drive]"], "unknown perturbation 'warp_drive'"),
+        (["--env.obs_type=pixels_agent_pos", "--env.privileged_state=false"],
+         "observation.environment_state (6,) is missing from the env"),
     ],
 )
 def test_bad_inputs_are_refused_before_any_episode(reach_checkpoint, tmp_path, flags, expected):

@@ -17,8 +17,8 @@ policies:
   diffusion: outputs/train/obstacle_reach_diffusion_4000
   diffuser: outputs/train/obstacle_reach_diffuser_4000
   diffuser_filters: outputs/train/obstacle_reach_diffuser_4000 --feasibility.collision=true
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5
-  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --num_candidates=16 --feasibility.collision=true
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2
+  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --num_candidates=16 --feasibility.collision=true
   mpc: builtin
   expert: builtin
 seeds: test

@@ -12,8 +12,8 @@ from the robot). Per-episode randomisation, uniform within these ranges (`EdgeGr
 
     platform height            h in [0.08, 0.14]   (top at z = 0.88 ... 0.94)
     platform centre            x in [0.05, 0.09]   y in [-0.02, 0.02]   half-size (0.08, 0.12, h / 2)
-    cube (half-size 0.02)      x = platform near edge + [0.04, 0.07]   y in [-0.05, 0.05]   resting on the top
-    gripper start (grip site)  x in [-0.20, -0.15]  y in [-0.05, 0.05]  z in [0.85, top - 0.02]
+    cube (half-size 0.02)      x = platform near edge + [0.05, 0.08]   y in [-0.05, 0.05]   resting on the top
+    gripper start (grip site)  x in [-0.20, -0.15]  y in [-0.05, 0.05]  z in [0.85, top - 0.03]
 
 The start pose is solved by inverse kinematics as in ObstacleReach (this class reuses its reset).
 Success: the cube grasped (both finger pads touching it) and at least `lift_height` (5 cm) above
@@ -47,14 +47,14 @@ class EdgeGraspLayout:
     platform_half_xy: tuple[float, float] = (0.08, 0.12)
     cube_half_size: float = 0.02
     # Cube centre behind the platform's near edge (+x).
-    cube_inset: Range = (0.04, 0.07)
+    cube_inset: Range = (0.05, 0.08)
     cube_y: Range = (-0.05, 0.05)
     start_x: Range = (-0.20, -0.15)
     start_y: Range = (-0.05, 0.05)
     # The start is at most this far below the platform's top ...
     start_z_low: float = 0.85
     # ... and at least this far below it (so the straight line crosses the edge).
-    start_below_top: float = 0.02
+    start_below_top: float = 0.03
     lift_height: float = 0.05
     hold_steps: int = 3
     table_height: float = 0.80

@@ -257,5 +257,5 @@ def check_features(name: str, config, env_cfg) -> None:
         env_side = ", ".join(f"{k} {tuple(v.shape)}" for k, v in env_features.items())
         raise EvaluationError(
             f"--policies: {name}: the checkpoint does not fit --env.type={env_cfg.type}: {'; '.join(problems)} "
-            f"(env provides {env_side}). Match --env.obs_type / camera / size flags to the training data."
+            f"(env provides {env_side}). Match --env.obs_type / --env.privileged_state / camera / size flags to the training data."
         )
