@@ -4,9 +4,10 @@
 # Diffusion Policy, `mpc` and `expert`: observation noise of 0.5, 1 and 2 cm on the robot and
 # environment state, a 1-step action delay, the obstacle moved 3 cm or made 1.5x larger (contact
 # changes). The `_filters` row checks its 16 candidates against a private copy of the live scene
-# (the collision filter), so under obstacle_shift / obstacle_scale it sees the obstacle where it is. Planners run with the state
-# guard of this release (constant-in-data state dims keep their training value; far out-of-range
-# states are clamped), which fixes what the 1000-step perturbation table measured.
+# (the collision filter), so under obstacle_shift / obstacle_scale it sees the obstacle where it
+# is. Planners run with the state guard of this release (constant-in-data state dims keep their
+# training value; far out-of-range states are clamped), which fixes what the 1000-step
+# perturbation table measured.
 # Not in this table, for the 2-core machine's time: a 2-step action delay, n_action_steps=4, and
 # Decision Diffuser with 16 candidates and the collision filter (at 2 actions per plan it costs 3x
 # the single-candidate row); add them back here for a full run (about 3 hours on 2 cores).
