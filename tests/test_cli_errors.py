@@ -86,7 +86,7 @@ def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
     ("flag", "sentence"),
     [
         ("--episodes=0", "--episodes=0 must be at least 1."),
-        ("--env.task=PickPlace", "--env.task='PickPlace' is not supported; expected one of Lift, ObstacleReach."),
+        ("--env.task=PickPlace", "--env.task='PickPlace' is not supported; expected one of EdgeGrasp, Lift, ObstacleReach."),
         ("--env.type=pusht", "argument --env.type: invalid choice: 'pusht' (choose from 'robosuite')"),
     ],
 )
@@ -245,5 +245,5 @@ def test_collect_help_offers_only_robosuite(tmp_path):
     text = " ".join(result.stdout.split())
     assert "--env.type {robosuite}" in text
     assert "--episodes int Episodes the dataset holds at the end" in text and "(default: 200)" in text
-    assert "--env.task [str] The task: ObstacleReach or Lift. (default: ObstacleReach)" in text
+    assert "--env.task [str] The task: ObstacleReach, EdgeGrasp or Lift. (default: ObstacleReach)" in text
     assert "--env.type=robosuite, the default and only choice" in text

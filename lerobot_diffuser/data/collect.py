@@ -80,7 +80,7 @@ CollectEnvConfig.register_subclass("robosuite", RobosuiteEnvConfig)
 class CollectConfig:
     """Flags of lerobot-diffuser-collect: which task, how many episodes, and where they go."""
 
-    # The task (--env.type=robosuite, the default and only choice): ObstacleReach or Lift, with its --env.* settings.
+    # The task (--env.type=robosuite, the default and only choice): ObstacleReach, EdgeGrasp or Lift, with its --env.* settings.
     env: CollectEnvConfig = field(default_factory=RobosuiteEnvConfig)
     # Episodes the dataset holds at the end (with --resume=true: in total, not new ones).
     episodes: int = 200

@@ -82,7 +82,8 @@ def _global_numpy_seed(seed: int):
 
 
 class RobosuiteGymEnv(gym.Env):
-    """gymnasium env for a registered task (envs/tasks.py: Lift, ObstacleReach, EdgeGrasp); build it with `gym.make` or directly.
+    """gymnasium env for a registered task (envs/tasks.py: Lift, ObstacleReach, EdgeGrasp); build it
+    with `gym.make` or directly.
 
     Time limits come from gymnasium's TimeLimit wrapper (`gym.make(..., max_episode_steps=N)`):
     `lerobot-eval` reads `_max_episode_steps` from it.
