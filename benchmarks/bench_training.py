@@ -12,7 +12,13 @@ in that run: Diffusion Policy's first row, the planners with `--as_shipped`.
 
     python benchmarks/bench_training.py --unlabelled_root=outputs/data/obstacle_reach_state_25k \
         --labelled_root=outputs/data/obstacle_reach_state_25k_rtg [--steps 40] [--num_workers 0] \
-        [--as_shipped] [--rounds 2] [--json out.json]
+        [--as_shipped] [--rounds 2] [--json out.json] [--policy_arg NAME=VALUE ...]
+
+From the camera (EdgeGrasp, two 84x84 cameras; README "Speed"), the planners' camera settings:
+
+    python benchmarks/bench_training.py --unlabelled_root=outputs/data/edge_grasp \
+        --labelled_root=outputs/data/edge_grasp_rtg --batch_size 32 --steps 20 --rounds 1 \
+        --policy_arg n_obs_steps=1 --policy_arg crop_shape=[76,76]
 """
 
 import argparse
@@ -44,13 +50,27 @@ main()
 LOG_LINE = re.compile(r"step:(\S+) .*updt_s:([\d.]+) data_s:([\d.]+)")
 
 
+DEFAULT_POLICY_ARGS = {"horizon": "16", "n_obs_steps": "2", "n_action_steps": "8",
+                       "down_dims": "[64,128,256]", "pretrained_backbone_weights": "null"}
+
+
+def policy_args(args) -> dict[str, str]:
+    """The policy fields every row trains with: the defaults above, then each `--policy_arg NAME=VALUE`."""
+    fields = dict(DEFAULT_POLICY_ARGS)
+    for item in args.policy_arg:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise SystemExit(f"error: --policy_arg {item!r}: expected NAME=VALUE, e.g. --policy_arg n_obs_steps=1")
+        fields[name.removeprefix("--policy.")] = value
+    return fields
+
+
 def train(policy_type: str, root: str, args, as_shipped: bool, output_dir: Path) -> dict:
     repo_id = f"local/{Path(root).name}"
     command = [
         sys.executable, "-c", TRAIN.format(as_shipped=as_shipped),
         f"--policy.type={policy_type}", "--policy.device=cpu", "--policy.push_to_hub=false",
-        "--policy.horizon=16", "--policy.n_obs_steps=2", "--policy.n_action_steps=8",
-        "--policy.down_dims=[64,128,256]", "--policy.pretrained_backbone_weights=null",
+        *(f"--policy.{name}={value}" for name, value in policy_args(args).items()),
         f"--dataset.repo_id={repo_id}", f"--dataset.root={root}",
         f"--batch_size={args.batch_size}", f"--steps={args.steps}", f"--log_freq={args.steps // 2}",
         f"--num_workers={args.num_workers}", f"--save_freq={10 * args.steps}", "--save_checkpoint=false",
@@ -80,6 +100,8 @@ def main():
     parser.add_argument("--as_shipped", action="store_true")
     parser.add_argument("--rounds", type=int, default=2)
     parser.add_argument("--json", default=None)
+    # Policy fields for every row, e.g. --policy_arg n_obs_steps=1 --policy_arg crop_shape=[76,76].
+    parser.add_argument("--policy_arg", action="append", default=[])
     args = parser.parse_args()
 
     runs = [("diffusion", args.unlabelled_root, True), ("diffusion", args.unlabelled_root, False),
@@ -109,7 +131,8 @@ def main():
               f"{row['samples_per_s']:6.1f} samples/s  x{row['vs_diffusion_policy_same_data_path']:.2f} vs DP "
               f"on the same data path, x{row['vs_diffusion_policy_as_shipped']:.2f} vs DP as shipped", flush=True)
     machine = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores"
-    print(f"machine: {machine}; batch {args.batch_size}, num_workers {args.num_workers}, {args.steps} steps")
+    print(f"machine: {machine}; batch {args.batch_size}, num_workers {args.num_workers}, {args.steps} steps; "
+          f"policy {policy_args(args)}")
     if args.json:
         Path(args.json).write_text(json.dumps({"machine": machine, "args": vars(args), "rows": rows}, indent=2))
 
