@@ -315,3 +315,23 @@ def test_edge_grasp_shortest_path_clips_the_edge_and_rising_first_does_not():
         assert not any(info["is_success"] for info in infos)
     finally:
         env.close()
+
+
+def test_edge_grasp_platform_raise_lifts_the_top_and_the_cube_and_the_camera_sees_it(envs):
+    """The contact change of EdgeGrasp: the platform 3 cm taller, the cube resting on its new top."""
+    env = envs["EdgeGrasp"]
+    obs, _ = env.reset(seed=3)
+    before = env.unwrapped.scene_info()
+    raised = env.unwrapped.change_platform(raise_z=0.03)
+    after = env.unwrapped.scene_info()
+    assert float(after["obstacle_top"]) == pytest.approx(float(before["obstacle_top"]) + 0.03)
+    assert after["cube_pos"][2] == pytest.approx(before["cube_pos"][2] + 0.03, abs=1e-6)
+    assert after["obstacle_pos"][2] - after["obstacle_half_size"][2] == pytest.approx(0.80)  # still stands on the table
+    assert raised["environment_state"][5] == pytest.approx(float(after["obstacle_top"]))
+    assert not np.array_equal(raised["pixels"]["agentview"], obs["pixels"]["agentview"])
+    # The cube stays on the new top (no fall, no penetration) over a few idle steps.
+    for _ in range(5):
+        env.step(np.zeros(4, dtype=np.float32))
+    assert env.unwrapped.scene_info()["cube_pos"][2] == pytest.approx(after["cube_pos"][2], abs=2e-3)
+    with pytest.raises(ValueError, match="platform_raise"):
+        env.unwrapped.change_obstacle(shift_y=0.03)

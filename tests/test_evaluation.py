@@ -159,9 +159,14 @@ def test_mpc_reaches_the_target_on_most_seeds(tmp_path):
 def test_edge_grasp_expert_row_and_mpc_not_applicable_with_its_reason(tmp_path):
     out = tmp_path / "edge"
     run_cli("lerobot-diffuser-eval", "--env.type=robosuite", "--env.task=EdgeGrasp", "--env.obs_type=state",
-            "--policies={mpc: builtin, expert: builtin}", "--seeds=[100,101]", f"--output_dir={out}")
+            "--policies={mpc: builtin, expert: builtin}", "--seeds=[100,101]",
+            "--perturbations=[none, platform_raise=0.03, obstacle_shift=0.03]", f"--output_dir={out}")
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["rows"]["expert|none"]["success_rate"]["value"] == 1.0
+    # The contact change of this task: the oracle still grasps from the taller platform ...
+    assert metrics["rows"]["expert|platform_raise=0.03"]["success_rate"]["value"] == 1.0
+    # ... and ObstacleReach's is n/a here, with the task it belongs to.
+    assert "ObstacleReach" in metrics["not_applicable"]["expert|obstacle_shift=0.03"]
     assert "EdgeGrasp" in metrics["not_applicable"]["mpc|none"]
     assert "mpc" not in {key.split("|")[0] for key in metrics["rows"]}
 

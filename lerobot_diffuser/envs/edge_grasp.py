@@ -162,8 +162,21 @@ class EdgeGrasp(ObstacleReach):
     def change_obstacle(self, shift_y: float = 0.0, scale: float = 1.0) -> None:
         raise ValueError(
             "EdgeGrasp has no obstacle_shift / obstacle_scale perturbation (the cube rests on the platform); "
-            "drop them from --perturbations for this task."
+            "use platform_raise=M for its contact change."
         )
+
+    def change_platform(self, raise_z: float) -> None:
+        """Contact change for evaluation: the platform grows `raise_z` m taller (its base stays on the
+        table) and the cube rises with its top; the gripper stays where it started. Lasts until the
+        next reset."""
+        self._set_obstacle_size(self.platform_half_size + np.array([0.0, 0.0, 0.5 * raise_z]))
+        self.platform_half_size = self.obstacle_half_size.copy()
+        self.obstacle_pos = self.obstacle_pos + np.array([0.0, 0.0, 0.5 * raise_z])
+        self.sim.model._model.body_pos[self.obstacle_body_id] = self.obstacle_pos
+        cube_pos = np.array(self.sim.data.body_xpos[self.cube_body_id]) + np.array([0.0, 0.0, raise_z])
+        self.sim.data.set_joint_qpos(self.cube.joints[0], np.concatenate([cube_pos, [1.0, 0.0, 0.0, 0.0]]))
+        self.sim.data.set_joint_qvel(self.cube.joints[0], np.zeros(6))
+        self.sim.forward()
 
     # ---- task -------------------------------------------------------------------------------
 

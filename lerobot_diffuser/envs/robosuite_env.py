@@ -275,6 +275,14 @@ class RobosuiteGymEnv(gym.Env):
         self._env.change_obstacle(shift_y, scale)
         return self._observation(self._env._get_observations(force_update=True))
 
+    def change_platform(self, raise_z: float) -> dict:
+        """Make EdgeGrasp's platform `raise_z` metres taller now, the cube riding on it (an evaluation
+        perturbation); returns the new observation, which shows the taller platform."""
+        if not hasattr(self._env, "change_platform"):
+            raise ValueError(f"change_platform needs a task with a platform (EdgeGrasp); this env is {self.task}.")
+        self._env.change_platform(raise_z)
+        return self._observation(self._env._get_observations(force_update=True))
+
     @property
     def robosuite_env(self):
         """The wrapped robosuite env (for inspection and tests)."""

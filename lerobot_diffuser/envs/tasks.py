@@ -125,7 +125,7 @@ class EdgeGraspTask(Task):
     description = "Pick up the red cube from the raised platform and lift it without touching the platform or the table."
     env_state_names = ["cube_x", "cube_y", "cube_z", "platform_edge_x", "platform_y", "platform_top_z"]
     collision_meaning = "robot-platform or robot-table contact"
-    scene_perturbations = ("distractor",)
+    scene_perturbations = ("platform_raise", "distractor")
     default_proportions = {"above": 0.30, "above_left": 0.20, "above_right": 0.20, "clip": 0.15, "graze": 0.15}
     colliding_modes = frozenset({"clip", "graze"})
 

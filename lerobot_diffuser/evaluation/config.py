@@ -97,7 +97,7 @@ class EvalConfig:
     # Seed panel: "test" (1000000:1000050), "validation" (2000000:2000050), "A:B", or a list "[1,5,9]" (default test).
     seeds: str = "test"
     # Perturbations, each applied to every policy: none, obs_noise=S, action_delay=K, n_action_steps=K, horizon=H,
-    # denoising_steps=N, obstacle_shift=M, obstacle_scale=F, distractor (default [none]).
+    # denoising_steps=N, obstacle_shift=M, obstacle_scale=F, platform_raise=M, distractor (default [none]).
     perturbations: list[str] = field(default_factory=lambda: ["none"])
     # Artifact folder (config.json, seeds.json, metrics.json, episodes.parquet, failures.json, report.md, plots).
     output_dir: Path | None = None

@@ -200,6 +200,8 @@ class Harness:
                 shift = float(perturbation.value) if perturbation.kind == "obstacle_shift" else 0.0
                 scale = float(perturbation.value) if perturbation.kind == "obstacle_scale" else 1.0
                 observation = unwrapped.change_obstacle(shift_y=shift, scale=scale)
+            elif perturbation.kind == "platform_raise":
+                observation = unwrapped.change_platform(raise_z=float(perturbation.value))
             agent.reset(unwrapped, seed)
             scene = jsonable(unwrapped.scene_info()) if hasattr(unwrapped, "scene_info") else None
             if logger is not None:

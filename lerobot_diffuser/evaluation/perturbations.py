@@ -10,6 +10,8 @@
     denoising_steps=N    diffusion policies denoise in N steps (others: n/a)
     obstacle_shift=M     ObstacleReach's obstacle moves M metres along +y after the reset (contact change)
     obstacle_scale=F     ObstacleReach's obstacle grows by factor F, standing on the table (contact change)
+    platform_raise=M     EdgeGrasp's platform grows M metres taller after the reset, the cube riding on
+                         its top (contact change: the edge the paths must clear is higher)
     distractor           a red box appears on the table, visible to cameras only (policies without a
                          camera: n/a)
 
@@ -36,10 +38,11 @@ KINDS = {
     "denoising_steps": int,
     "obstacle_shift": float,
     "obstacle_scale": float,
+    "platform_raise": float,
     "distractor": None,
 }
 POLICY_CONFIG_FIELDS = {"n_action_steps": "n_action_steps", "horizon": "horizon", "denoising_steps": "num_inference_steps"}
-SCENE_PERTURBATIONS = ("obstacle_shift", "obstacle_scale", "distractor")
+SCENE_PERTURBATIONS = ("obstacle_shift", "obstacle_scale", "platform_raise", "distractor")
 
 
 @dataclass(frozen=True)
@@ -104,11 +107,13 @@ def parse_perturbation(spec: str) -> Perturbation:
     bad = (
         (kind in ("obs_noise",) and value < 0)
         or (kind in ("action_delay",) and value < 0)
+        or (kind == "platform_raise" and not 0 <= value <= 0.1)
         or (kind in ("n_action_steps", "horizon", "denoising_steps") and value < 1)
         or (kind == "obstacle_scale" and value <= 0)
     )
     if bad:
-        raise EvaluationError(f"--perturbations: {text!r} is out of range (noise, delay >= 0; steps >= 1; scale > 0).")
+        raise EvaluationError(f"--perturbations: {text!r} is out of range (noise, delay >= 0; steps >= 1; scale > 0; "
+                              "platform_raise in [0, 0.1] m).")
     return Perturbation(kind, value)
 
 
