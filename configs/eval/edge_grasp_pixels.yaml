@@ -1,0 +1,33 @@
+# EdgeGrasp from the camera (issue: image-conditioned planners next to Diffusion Policy): the
+# checkpoints of configs/train/edge_grasp_pixels_{diffusion,diffuser,decision_diffuser}.json
+# (2000 steps, batch 32, one image frame, 76x76 random crop of two 84x84 cameras, agentview and
+# robot0_eye_in_hand, plus proprioception; no environment state) on the held-out `test` panel.
+# Every learned row runs its policy's defaults (nothing here was tuned on pixels; the defaults were
+# chosen on the state-based ObstacleReach validation panel). `decision_diffuser_filters` draws 8
+# candidates and executes the first that passes the collision check on a private copy of the live
+# scene (the robot's world model, not the policy's input). `mpc` has no model of the grasp: n/a,
+# with the reason in the artifact. Perturbations: a distractor box only the cameras see, 1 cm noise
+# on the proprioception, and the contact change of this task (the platform 3 cm taller).
+# Episodes stop at 150 steps (the expert succeeds in about 70).
+#   lerobot-diffuser-eval --config_path=configs/eval/edge_grasp_pixels.yaml --workers=2
+env:
+  type: robosuite
+  task: EdgeGrasp
+  obs_type: pixels_agent_pos
+  privileged_state: false
+  camera_name: agentview,robot0_eye_in_hand
+policies:
+  diffusion: outputs/train/edge_grasp_pixels_diffusion
+  diffuser: outputs/train/edge_grasp_pixels_diffuser
+  decision_diffuser: outputs/train/edge_grasp_pixels_decision_diffuser
+  decision_diffuser_filters: outputs/train/edge_grasp_pixels_decision_diffuser --num_candidates=8 --feasibility.collision=true
+  mpc: builtin
+  expert: builtin
+seeds: test
+max_steps: 150
+perturbations:
+  - none
+  - distractor
+  - obs_noise=0.01
+  - platform_raise=0.03
+output_dir: outputs/eval/edge_grasp_pixels
