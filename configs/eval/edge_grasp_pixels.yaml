@@ -5,7 +5,9 @@
 # Every learned row runs its policy's defaults (nothing here was tuned on pixels; the defaults were
 # chosen on the state-based ObstacleReach validation panel). `decision_diffuser_filters` draws 8
 # candidates and executes the first that passes the collision check on a private copy of the live
-# scene (the robot's world model, not the policy's input). `mpc` has no model of the grasp: n/a,
+# scene (the robot's world model, not the policy's input). `diffuser_one_candidate` is the same
+# checkpoint planning one candidate instead of ranking 16 by its value head (does the ranking
+# default, chosen on ObstacleReach, hold on this task?). `mpc` has no model of the grasp: n/a,
 # with the reason in the artifact. Perturbations: a distractor box only the cameras see, 1 cm noise
 # on the proprioception, and the contact change of this task (the platform 3 cm taller).
 # Episodes stop at 150 steps (the expert succeeds in about 70).
@@ -19,6 +21,7 @@ env:
 policies:
   diffusion: outputs/train/edge_grasp_pixels_diffusion
   diffuser: outputs/train/edge_grasp_pixels_diffuser
+  diffuser_one_candidate: outputs/train/edge_grasp_pixels_diffuser --num_candidates=1
   decision_diffuser: outputs/train/edge_grasp_pixels_decision_diffuser
   decision_diffuser_filters: outputs/train/edge_grasp_pixels_decision_diffuser --num_candidates=8 --feasibility.collision=true
   mpc: builtin
