@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from lerobot_diffuser.evaluation.metrics import auroc, disagreement_metrics
+from lerobot_diffuser.evaluation.metrics import auroc, disagreement_metrics, value_metrics
+from lerobot_diffuser.evaluation.report import _chosen_score
 from lerobot_diffuser.plan_record import path_disagreement, score_disagreement
 
 
@@ -40,3 +41,21 @@ def test_disagreement_metrics_per_failure_label():
     assert metrics["path"]["by_label"]["planning"]["value"] == 1.0
     assert metrics["path"]["by_label"]["control"]["value"] == 0.5
     assert disagreement_metrics([{**e, "max_path_disagreement": None} for e in episodes], {}) is None
+
+
+def test_value_head_metric_is_the_auroc_of_the_first_executed_plans_score_for_a_clean_success():
+    # The score of the candidate that ran, not the best or the first candidate's.
+    assert _chosen_score({"scores": [0.1, 0.9, 0.5], "chosen_index": 2}) == 0.5
+    assert _chosen_score({"scores": [], "chosen_index": -1}) is None  # a planner without scores
+    assert _chosen_score(None) is None
+    episodes = [
+        {"success": True, "collided": False, "first_plan_score": 0.9},
+        {"success": True, "collided": False, "first_plan_score": 0.7},
+        {"success": True, "collided": True, "first_plan_score": 0.8},  # a colliding success is not clean
+        {"success": False, "collided": False, "first_plan_score": 0.2},
+    ]
+    metrics = value_metrics(episodes)
+    assert metrics["clean_success"]["value"] == pytest.approx(0.75)  # 0.7 < 0.8: one of four pairs misordered
+    assert metrics["clean_success"]["n_positive"] == 2 and metrics["clean_success"]["n_negative"] == 2
+    assert metrics["mean_score_clean"] == pytest.approx(0.8) and metrics["mean_score_other"] == pytest.approx(0.5)
+    assert value_metrics([{**e, "first_plan_score": None} for e in episodes]) is None

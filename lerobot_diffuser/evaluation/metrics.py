@@ -24,6 +24,11 @@ Per policy x perturbation:
                                         chance, 1 = every failed or colliding episode disagreed
                                         more than every clean success), against "failed or
                                         collided" and per failure label; stratified bootstrap
+    value_head                          rows whose plans carry scores (Diffuser's value head): how
+                                        well the score of the first plan that ran predicts a clean
+                                        success (succeeded, no collision), as AUROC over episodes
+                                        (0.5 = the value head ranks no better than chance on these
+                                        held-out episodes), with the mean score of each side
 """
 
 from __future__ import annotations
@@ -119,6 +124,20 @@ def auroc(positives, negatives, seed: int = 0) -> dict:
                 neg[rng.integers(0, len(neg), (BOOTSTRAP_RESAMPLES, len(neg)))])
     low, high = np.percentile(draws, [2.5, 97.5])
     return {**result, "value": float(auc(pos[None], neg[None])[0]), "low": float(low), "high": float(high)}
+
+
+def value_metrics(episodes: list[dict]) -> dict | None:
+    """AUROC of the first executed plan's score for a clean success; None where no plan had a score."""
+    scored = [e for e in episodes if e.get("first_plan_score") is not None]
+    if not scored:
+        return None
+    clean = [e["first_plan_score"] for e in scored if e["success"] and not e["collided"]]
+    other = [e["first_plan_score"] for e in scored if not (e["success"] and not e["collided"])]
+    return {
+        "clean_success": auroc(clean, other),
+        "mean_score_clean": float(np.mean(clean)) if clean else None,
+        "mean_score_other": float(np.mean(other)) if other else None,
+    }
 
 
 def disagreement_metrics(episodes: list[dict], labels: dict[int, str]) -> dict | None:

@@ -15,7 +15,7 @@ import numpy as np
 
 from lerobot_diffuser.evaluation.config import FailureRulesConfig
 from lerobot_diffuser.evaluation.failures import EpisodeContext, failed, label_episode
-from lerobot_diffuser.evaluation.metrics import disagreement_metrics, fmt, summarise_group
+from lerobot_diffuser.evaluation.metrics import disagreement_metrics, fmt, summarise_group, value_metrics
 from lerobot_diffuser.evaluation.perturbations import parse_perturbation
 from lerobot_diffuser.evaluation.trace import JSON_COLUMNS, glossary
 
@@ -67,7 +67,19 @@ def episode_summary(rows: list[dict]) -> dict:
         "error": rows[-1]["error"],
         "max_path_disagreement": _max_finite(r.get("path_disagreement") for r in rows if r["planned"]),
         "max_score_disagreement": _max_finite(r.get("score_disagreement") for r in rows if r["planned"]),
+        "first_plan_score": _chosen_score(next((r for r in rows if r["planned"]), None)),
     }
+
+
+def _chosen_score(row: dict | None) -> float | None:
+    """The score (Diffuser: the value head's predicted return) of the candidate that ran at a plan."""
+    if row is None:
+        return None
+    scores, index = row.get("scores"), row.get("chosen_index")
+    if scores is None or len(scores) == 0 or index is None or not 0 <= int(index) < len(scores):
+        return None
+    value = float(scores[int(index)])
+    return value if np.isfinite(value) else None
 
 
 def _max_finite(values) -> float | None:
@@ -131,6 +143,7 @@ def finalize(out: Path, merge_parts: bool = True) -> Path:
             ))
             labels = {f["seed"]: f["label"] for f in failures if f["policy"] == policy and f["perturbation"] == perturbation}
             group["disagreement"] = disagreement_metrics([summaries[k] for k in keys], labels)
+            group["value_head"] = value_metrics([summaries[k] for k in keys])
             metrics["rows"][f"{policy}|{perturbation}"] = {"policy": policy, "perturbation": perturbation, **group}
     (out / "metrics.json").write_text(json.dumps(metrics, indent=1))
     (out / "failures.json").write_text(json.dumps(failures, indent=1))
@@ -200,6 +213,7 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
         lines.append(f"| {row['policy']} | {row['perturbation']} | {_delta(row, base, 'success_rate')} | "
                      f"{_delta(row, base, 'collision_rate')} |")
     lines += _disagreement_section(rows)
+    lines += _value_section(rows)
     lines.append("\n## Postmortem: failed episodes by label\n")
     if not failures:
         lines.append("No episode failed.")
@@ -239,6 +253,25 @@ def _disagreement_section(rows: dict) -> list[str]:
         by_label = "; ".join(f"{label} {_auc(m)}" for label, m in (path.get("by_label") or {}).items()) or "n/a"
         lines.append(f"| {r['policy']} | {r['perturbation']} | {_auc(path.get('failed_or_collided'))} | "
                      f"{_auc(score.get('failed_or_collided'))} | {by_label} |")
+    return lines
+
+
+def _value_section(rows: dict) -> list[str]:
+    """Does the value head know a good plan from a bad one on these held-out episodes?"""
+    scored = [r for r in rows.values() if (r.get("value_head") or {}).get("clean_success")]
+    if not scored:
+        return []
+    lines = [
+        "\n## The value head on held-out episodes\n",
+        "Per episode, the score of the first plan that ran (Diffuser: the value head's predicted return); AUROC for a "
+        "clean success (succeeded without a collision) against the other episodes (0.5 = chance: ranking candidates by "
+        "this score cannot help), 95% stratified bootstrap, (clean vs other episodes), and the mean score of each side.\n",
+        "| policy | perturbation | AUROC | mean score, clean | mean score, other |\n|---|---|---|---|---|",
+    ]
+    for r in scored:
+        value = r["value_head"]
+        means = [("n/a" if m is None else f"{m:.3f}") for m in (value["mean_score_clean"], value["mean_score_other"])]
+        lines.append(f"| {r['policy']} | {r['perturbation']} | {_auc(value['clean_success'])} | {means[0]} | {means[1]} |")
     return lines
 
 
