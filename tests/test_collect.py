@@ -207,22 +207,22 @@ def test_lerobot_train_diffuser_then_lerobot_eval_obstacle_reach(obstacle_reach_
 def test_pixels_only_collection_has_cameras_and_proprioception_only(tmp_path):
     """--env.privileged_state=false: the dataset, and what lerobot-eval feeds a policy, hold robomimic's
     two cameras and the robot's state, never the scene state; the scripted expert still reads the
-    scene from the simulator (Lift's expert needs the cube) and succeeds."""
+    scene from the simulator (EdgeGrasp's expert needs the cube and the platform) and succeeds."""
     from lerobot.datasets import LeRobotDataset
     from lerobot.envs.factory import make_env
     from lerobot.envs.utils import env_to_policy_features, preprocess_observation
 
     cameras = "agentview,robot0_eye_in_hand"
-    flags = ["--env.type=robosuite", "--env.task=Lift", "--env.privileged_state=false", f"--env.camera_name={cameras}",
+    flags = ["--env.type=robosuite", "--env.task=EdgeGrasp", "--env.privileged_state=false", f"--env.camera_name={cameras}",
              "--env.observation_height=32", "--env.observation_width=32", "--env.episode_length=120"]
-    root = tmp_path / "lift_pixels"
-    run_cli("lerobot-diffuser-collect", *flags, "--episodes=1", "--repo_id=local/lift_pixels", f"--root={root}")
-    dataset = LeRobotDataset("local/lift_pixels", root=root)
+    root = tmp_path / "edge_grasp_pixels"
+    run_cli("lerobot-diffuser-collect", *flags, "--episodes=1", "--repo_id=local/edge_grasp_pixels", f"--root={root}")
+    dataset = LeRobotDataset("local/edge_grasp_pixels", root=root)
     observed = {k for k in dataset.meta.features if k.startswith("observation.")}
     assert observed == {"observation.images.agentview", "observation.images.robot0_eye_in_hand", "observation.state"}
     assert bool(_frames(root)["next.success"].any()), "the expert must still grasp with the scene read from the simulator"
 
-    cfg = RobosuiteEnvConfig(task="Lift", privileged_state=False, camera_name=cameras,
+    cfg = RobosuiteEnvConfig(task="EdgeGrasp", privileged_state=False, camera_name=cameras,
                              observation_height=32, observation_width=32, episode_length=5)
     assert set(env_to_policy_features(cfg)) == observed | {"action"}
     vec = make_env(cfg, n_envs=1)["robosuite"][0]
@@ -234,16 +234,17 @@ def test_pixels_only_collection_has_cameras_and_proprioception_only(tmp_path):
 
     # A planner trained on it runs from the cameras alone, next to the expert, which reads the scene.
     checkpoint = tmp_path / "train"
-    run_cli("lerobot-train", *train_args("diffuser", root, checkpoint, 2, repo_id="local/lift_pixels"))
+    run_cli("lerobot-train", *train_args("diffuser", root, checkpoint, 2, repo_id="local/edge_grasp_pixels"))
     out = tmp_path / "eval"
     run_cli("lerobot-diffuser-eval", *flags, "--env.obs_type=pixels_agent_pos",
             f"--policies={{diffuser: {checkpoint}/checkpoints/last/pretrained_model, expert: builtin}}",
-            "--seeds=[7]", "--max_steps=6", f"--output_dir={out}")
+            "--seeds=[7]", "--max_steps=6", "--perturbations=[none, platform_raise=0.02]", f"--output_dir={out}")
     config = json.loads((out / "config.json").read_text())
     assert config["config"]["env"]["privileged_state"] is False
     assert "environment_state" not in config["config"]["env"]["features"]
     episodes = pd.read_parquet(out / "episodes.parquet")
     assert sorted(episodes["policy"].unique()) == ["diffuser", "expert"]
+    assert set(episodes["perturbation"]) == {"none", "platform_raise=0.02"}
 
 
 def test_pixels_only_needs_cameras():
