@@ -3,12 +3,14 @@
 # (2000 steps, batch 32, one image frame, 76x76 random crop of two 84x84 cameras, agentview and
 # robot0_eye_in_hand, plus proprioception; no environment state) on the held-out `test` panel.
 # Every learned row runs its policy's defaults (nothing here was tuned on pixels; the defaults were
-# chosen on the state-based ObstacleReach validation panel). `decision_diffuser_filters` draws 8
-# candidates and executes the first that passes the collision check on a private copy of the live
-# scene (the robot's world model, not the policy's input). `diffuser_one_candidate` is the same
+# chosen on the state-based ObstacleReach validation panel). `diffuser_one_candidate` is the same
 # checkpoint planning one candidate instead of ranking 16 by its value head (does the ranking
-# default, chosen on ObstacleReach, hold on this task?). `mpc` has no model of the grasp: n/a,
-# with the reason in the artifact. Perturbations: a distractor box only the cameras see, 1 cm noise
+# default, chosen on ObstacleReach, hold on this task?). The oracle rows (`expert`; `mpc`, n/a on
+# this task) are in edge_grasp_baselines.yaml. Not in this table, for the 2-core machine's time:
+# Decision Diffuser with 8 candidates and the collision filter (replanning every 2 steps it costs
+# about 8 s an episode here); add it back for a full run:
+#   decision_diffuser_filters: outputs/train/edge_grasp_pixels_decision_diffuser --num_candidates=8 --feasibility.collision=true
+# Perturbations: a distractor box only the cameras see, 1 cm noise
 # on the proprioception, and the contact change of this task (the platform 3 cm taller).
 # Episodes stop at 150 steps (the expert succeeds in about 70).
 #   lerobot-diffuser-eval --config_path=configs/eval/edge_grasp_pixels.yaml --workers=2
@@ -23,9 +25,6 @@ policies:
   diffuser: outputs/train/edge_grasp_pixels_diffuser
   diffuser_one_candidate: outputs/train/edge_grasp_pixels_diffuser --num_candidates=1
   decision_diffuser: outputs/train/edge_grasp_pixels_decision_diffuser
-  decision_diffuser_filters: outputs/train/edge_grasp_pixels_decision_diffuser --num_candidates=8 --feasibility.collision=true
-  mpc: builtin
-  expert: builtin
 seeds: test
 max_steps: 150
 perturbations:
