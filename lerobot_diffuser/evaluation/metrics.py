@@ -126,13 +126,17 @@ def auroc(positives, negatives, seed: int = 0) -> dict:
     return {**result, "value": float(auc(pos[None], neg[None])[0]), "low": float(low), "high": float(high)}
 
 
+def _clean_success(episode: dict) -> bool:
+    return bool(episode["success"] and not episode["collided"])
+
+
 def value_metrics(episodes: list[dict]) -> dict | None:
     """AUROC of the first executed plan's score for a clean success; None where no plan had a score."""
     scored = [e for e in episodes if e.get("first_plan_score") is not None]
     if not scored:
         return None
-    clean = [e["first_plan_score"] for e in scored if e["success"] and not e["collided"]]
-    other = [e["first_plan_score"] for e in scored if not (e["success"] and not e["collided"])]
+    clean = [e["first_plan_score"] for e in scored if _clean_success(e)]
+    other = [e["first_plan_score"] for e in scored if not _clean_success(e)]
     return {
         "clean_success": auroc(clean, other),
         "mean_score_clean": float(np.mean(clean)) if clean else None,
@@ -147,8 +151,8 @@ def disagreement_metrics(episodes: list[dict], labels: dict[int, str]) -> dict |
         key = f"max_{kind}_disagreement"
         if not any(e.get(key) is not None and np.isfinite(e[key]) for e in episodes):
             continue
-        bad = [e for e in episodes if not e["success"] or e["collided"]]
-        good = [e for e in episodes if e["success"] and not e["collided"]]
+        bad = [e for e in episodes if not _clean_success(e)]
+        good = [e for e in episodes if _clean_success(e)]
         by_label = {
             label: auroc([e[key] for e in bad if labels.get(e["seed"]) == label], [e[key] for e in good])
             for label in sorted(set(labels.values()))
