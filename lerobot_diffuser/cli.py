@@ -14,6 +14,7 @@ from pathlib import Path
 from lerobot_diffuser.compat import draccus_errors
 from lerobot_diffuser.compat.draccus_errors import fail
 from lerobot_diffuser.errors import UserInputError
+from lerobot_diffuser.signals import interrupt_on_sigterm  # noqa: F401  (our commands import it from here)
 
 
 def exit_on_user_error(main: typing.Callable) -> typing.Callable:
@@ -69,10 +70,3 @@ def check_config_file(argv: typing.Sequence[str]) -> None:
         )
 
 
-def interrupt_on_sigterm() -> None:
-    """Our long commands handle SIGTERM (what `timeout`, `kill`, batch schedulers and container
-    stops send) as they handle Ctrl-C: the KeyboardInterrupt path that leaves a valid, resumable
-    result. Installed by our commands' `main` only, never on import."""
-    import signal
-
-    signal.signal(signal.SIGTERM, signal.default_int_handler)

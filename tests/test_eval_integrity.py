@@ -227,6 +227,39 @@ def test_sigterm_in_the_collector_keeps_the_finished_episodes(tmp_path):
     assert json.loads((root / "meta" / "info.json").read_text())["total_episodes"] == 60
 
 
+def test_an_interrupt_inside_a_simulator_step_is_raised_when_the_step_returns():
+    """Python runs a signal handler wherever the interpreter is; raised inside numba's controller
+    call (robosuite's OSC) it became a SystemError and lost the interrupt (seen in CI). Inside a
+    held section the interrupt waits for the section to end; a second one is raised at once."""
+    from lerobot_diffuser.signals import interrupt_on_sigterm, interrupts_held
+
+    previous = {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        interrupt_on_sigterm()
+        reached = []
+        with pytest.raises(KeyboardInterrupt):
+            with interrupts_held():
+                os.kill(os.getpid(), signal.SIGTERM)
+                for _ in range(1000):  # the handler runs here, in Python code inside the section
+                    reached.append(1)
+                reached.append("end of the step")
+        assert reached[-1] == "end of the step"
+        with pytest.raises(KeyboardInterrupt), interrupts_held():
+            os.kill(os.getpid(), signal.SIGTERM)
+            sum(range(1000))
+            os.kill(os.getpid(), signal.SIGTERM)  # a second interrupt does not wait
+            sum(range(1000))
+            pytest.fail("the second interrupt was held")
+        with pytest.raises(KeyboardInterrupt):  # outside a section: at once, as before
+            os.kill(os.getpid(), signal.SIGTERM)
+            sum(range(1000))
+        with interrupts_held():  # nothing pending: nothing raised
+            pass
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
 # --- 6. non-finite settings ----------------------------------------------------------------------
 
 

@@ -46,6 +46,7 @@ from lerobot_diffuser.envs.spec import (
     TASKS,
 )
 from lerobot_diffuser.envs.tasks import get_task
+from lerobot_diffuser.signals import interrupts_held
 
 # Home grip-site orientation of robosuite's Panda (x, y, z, w): the reference hemisphere.
 _HOME_QUAT = np.array([0.7071, 0.7071, 0.0, 0.0])
@@ -194,7 +195,7 @@ class RobosuiteGymEnv(gym.Env):
         super().reset(seed=seed)
         if hasattr(self._env, "set_layout_rng"):  # a task that lays out its scene from the episode's seed
             self._env.set_layout_rng(np.random.default_rng(self.np_random.integers(2**63)))
-        with _global_numpy_seed(int(self.np_random.integers(2**32))):
+        with _global_numpy_seed(int(self.np_random.integers(2**32))), interrupts_held():
             raw = self._env.reset()
         self._n_collisions = 0
         return self._observation(raw), {"is_success": False, "collision": False, "n_collisions": 0}
@@ -207,7 +208,8 @@ class RobosuiteGymEnv(gym.Env):
                 f"{self.action_space.shape} = {ACTION_NAMES[self.controller]}; pass --env.controller to match "
                 "the dataset the policy was trained on."
             )
-        raw, _, _, _ = self._env.step(np.clip(action, -1.0, 1.0))
+        with interrupts_held():  # an interrupt inside numba's controller code would be lost as a SystemError
+            raw, _, _, _ = self._env.step(np.clip(action, -1.0, 1.0))
         success = bool(self._env._check_success())
         collision = bool(self._env.contact_this_step)
         self._n_collisions += int(collision)
