@@ -46,8 +46,12 @@ def rows(args) -> dict[str, tuple[str, str]]:
         "diffuser, 16 ranked + all filters, cold": (args.diffuser, f"--num_candidates=16 --warm_start=false {ALL_FILTERS}"),
         "diffuser, 16 ranked + all filters, warm start (default)": (
             args.diffuser, f"--num_candidates=16 --warm_start=true {ALL_FILTERS}"),
+        "diffuser default, eager networks (--frozen_inference=false)": (
+            args.diffuser, f"--num_candidates=16 --warm_start=true --frozen_inference=false {ALL_FILTERS}"),
         "decision_diffuser, 20 steps (former default)": (args.decision_diffuser, "--num_inference_steps=20"),
         "decision_diffuser, 5 steps (default)": (args.decision_diffuser, "--num_inference_steps=5"),
+        "decision_diffuser default, eager networks (--frozen_inference=false)": (
+            args.decision_diffuser, "--num_inference_steps=5 --frozen_inference=false"),
         "decision_diffuser, 5 steps, 16 + all filters": (
             args.decision_diffuser, f"--num_inference_steps=5 --num_candidates=16 {ALL_FILTERS}"),
         "decision_diffuser, 5 steps, 16 + all filters, warm start": (

@@ -9,6 +9,7 @@ from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
 from lerobot_diffuser.feasibility.filters import CandidateBatch
+from lerobot_diffuser.policies.common import inference_graph
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.common.networks import (
     InverseDynamics,
@@ -119,7 +120,8 @@ class DecisionDiffuserModel(nn.Module):
         def denoise_fn(x_t, t, condition, drop_condition):
             drop = drop_condition.reshape(x_t.shape[0], -1).expand(-1, k)  # (rows,) when one condition
             parts = [torch.where(drop[:, i, None], condition[f"without_{i}"], condition[f"with_{i}"]) for i in range(k)]
-            return self.unet(x_t, t, global_cond=torch.cat([condition["observation"], *parts], dim=-1))
+            global_cond = torch.cat([condition["observation"], *parts], dim=-1)
+            return inference_graph.run(self.unet, x_t, t, global_cond, enabled=config.frozen_inference)
 
         states = sample(
             denoise_fn,

@@ -6,6 +6,7 @@ import torch.nn.functional as F  # noqa: N812
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_diffuser.policies.common import inference_graph
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.common.networks import ValueHead, make_temporal_unet
 from lerobot_diffuser.policies.common.policy import (
@@ -100,7 +101,7 @@ class DiffuserModel(nn.Module):
         guide = self.value_head is not None and config.guide_scale > 0 and config.n_guide_steps > 0
 
         def denoise_fn(x_t, t, condition, drop_condition):
-            return self.unet(x_t, t, global_cond=condition["global_cond"])
+            return inference_graph.run(self.unet, x_t, t, condition["global_cond"], enabled=config.frozen_inference)
 
         def value_fn(x_t, t, condition):
             return self.value_head(x_t, t)
@@ -131,7 +132,7 @@ class DiffuserModel(nn.Module):
         if self.value_head is not None:
             flat = trajectories.flatten(0, 1)
             t0 = torch.zeros(flat.shape[0], dtype=torch.long, device=flat.device)
-            scores = self.value_head(flat, t0)
+            scores = inference_graph.run(self.value_head, flat, t0, enabled=config.frozen_inference)
             scores = scores.reshape(trajectories.shape[:2])
         conditioning = {"goal": None if goal is None else goal.detach().cpu().numpy(), "value_guidance": guide}
         return PlannedCandidates(

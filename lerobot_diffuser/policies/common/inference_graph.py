@@ -1,0 +1,87 @@
+"""Frozen TorchScript graphs of the planners' networks, for planning on the CPU.
+
+A plan calls the temporal U-Net once per denoising step on every candidate at once (16 x 2 rows
+for Decision Diffuser with guidance), and on this project's CPUs that call is most of a plan. A
+graph traced once per input shape and frozen (`torch.jit.trace` + `torch.jit.freeze` +
+`torch.jit.optimize_for_inference`: weights folded in as constants, oneDNN convolutions with
+pre-packed weights) runs the same U-Net about 20% faster here and builds in about a second; its
+outputs equal the eager module's within 1e-6 (relative). Why not `torch.compile`, which PyTorch
+recommends instead: measured on the 2-core dev machine it took 121 s to compile LeRobot's U-Net
+and the result was slower than eager (41 ms against 34 ms for 16 candidates).
+
+Used only where it is safe: CPU tensors, the module in eval mode, no autograd (value guidance
+differentiates through the value head and runs it eagerly), tensors only. A graph belongs to one
+input shape and one version of the weights (any in-place update of a parameter, as loading a
+state dict or the weight average does, makes a new one). If tracing fails, or a future PyTorch
+drops these deprecated functions, the module runs eagerly from then on (one warning line).
+"""
+
+from __future__ import annotations
+
+import logging
+import warnings
+import weakref
+
+import torch
+from torch import Tensor, nn
+
+_GRAPHS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # module -> (weights key, {shape key: graph})
+_EAGER_ONLY: weakref.WeakSet = weakref.WeakSet()
+_MAX_SHAPES = 8
+
+
+class _Positional(nn.Module):
+    """The module called with positional tensors only (what a trace records)."""
+
+    def __init__(self, module: nn.Module):
+        super().__init__()
+        self.module = module
+
+    def forward(self, *args: Tensor) -> Tensor:
+        return self.module(*args)
+
+
+def _weights_key(module: nn.Module) -> tuple:
+    return tuple((id(t), t._version) for t in (*module.parameters(), *module.buffers()))
+
+
+def _build(module: nn.Module, args: tuple[Tensor, ...]):
+    with warnings.catch_warnings(), torch.inference_mode(False), torch.no_grad():
+        warnings.simplefilter("ignore")  # deprecation notices; shape-check TracerWarnings of GroupNorm
+        example = tuple(a.clone() for a in args)  # normal tensors, also when called under inference_mode
+        traced = torch.jit.trace(_Positional(module).eval(), example, check_trace=False)
+        return torch.jit.optimize_for_inference(torch.jit.freeze(traced))
+
+
+def run(module: nn.Module, *args, enabled: bool = True) -> Tensor:
+    """`module(*args)`, through a frozen graph where that is safe (see the module docstring)."""
+    if (
+        not enabled
+        or module.training
+        or torch.is_grad_enabled()
+        or module in _EAGER_ONLY
+        or not all(isinstance(a, Tensor) and a.device.type == "cpu" for a in args)
+    ):
+        return module(*args)
+    weights = _weights_key(module)
+    cached = _GRAPHS.get(module)
+    if cached is None or cached[0] != weights:
+        cached = (weights, {})
+        _GRAPHS[module] = cached
+    graphs = cached[1]
+    key = tuple((tuple(a.shape), a.dtype) for a in args)
+    graph = graphs.get(key)
+    if graph is None:
+        try:
+            graph = _build(module, args)
+        except Exception as error:  # noqa: BLE001 (any failure: the eager module is always right)
+            logging.getLogger(__name__).warning(
+                "frozen inference graph of %s unavailable (%s: %s); planning with the eager module "
+                "(set --policy.frozen_inference=false to skip the attempt)",
+                type(module).__name__, type(error).__name__, str(error).splitlines()[0] if str(error) else "")
+            _EAGER_ONLY.add(module)
+            return module(*args)
+        if len(graphs) >= _MAX_SHAPES:
+            graphs.pop(next(iter(graphs)))
+        graphs[key] = graph
+    return graph(*args)
