@@ -153,7 +153,7 @@ class RobosuiteGymEnv(gym.Env):
         # robosuite draws model constants from the global NumPy RNG while building the model
         # (Lift's cube size, uniform in [0.020, 0.022] m): a fixed seed makes every process build
         # the same scene, so a seed means the same episode everywhere, not just in this process.
-        with _global_numpy_seed(0):
+        with _global_numpy_seed(0), interrupts_held():  # building resets, through numba controller code
             self._env = self._task.make_robosuite_env(self.task_reward, distractor, **kwargs)
         sim = self._env.sim
         robot = self._env.robots[0]
