@@ -7,7 +7,7 @@
 # panel). `decision_diffuser_filters` is Decision Diffuser ranking 8 candidates with the collision
 # filter on a private copy of the live scene (the robot's world model, not the policy's input); it
 # runs on the clean row and the contact change only, in obstacle_reach_pixels_filters.yaml, for the
-# 2-core machine's time. Oracle rows (`mpc`, `expert`) on the same panel are baselines.yaml's.
+# 2-core machine's time. Oracle rows (`mpc`, `expert`): obstacle_reach_pixels_baselines.yaml.
 # Perturbations: a distractor box only the cameras see, 1 cm noise on the proprioception, and the
 # contact change of this task (the wall moved 3 cm along +y after the reset).
 # Episodes stop at 150 steps (the expert reaches in about 50).
