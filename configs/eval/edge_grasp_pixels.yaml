@@ -6,10 +6,9 @@
 # chosen on the state-based ObstacleReach validation panel). `diffuser_one_candidate` is the same
 # checkpoint planning one candidate instead of ranking 16 by its value head (does the ranking
 # default, chosen on ObstacleReach, hold on this task?). The oracle rows (`expert`; `mpc`, n/a on
-# this task) are in edge_grasp_baselines.yaml. Not in this table, for the 2-core machine's time:
-# Decision Diffuser with 8 candidates and the collision filter (replanning every 2 steps it costs
-# about 8 s an episode here); add it back for a full run:
-#   decision_diffuser_filters: outputs/train/edge_grasp_pixels_decision_diffuser --num_candidates=8 --feasibility.collision=true
+# this task) are in edge_grasp_baselines.yaml. Decision Diffuser with 8 candidates and the
+# collision filter (about 11 s an episode here) runs on the clean row and the platform change only,
+# in edge_grasp_pixels_filters.yaml.
 # Perturbations: a distractor box only the cameras see, 1 cm noise
 # on the proprioception, and the contact change of this task (the platform 3 cm taller).
 # Episodes stop at 150 steps (the expert succeeds in about 70).
