@@ -14,12 +14,11 @@ from pathlib import Path
 from lerobot_diffuser.compat import draccus_errors
 from lerobot_diffuser.compat.draccus_errors import fail
 from lerobot_diffuser.errors import UserInputError
-from lerobot_diffuser.signals import interrupt_on_sigterm  # noqa: F401  (our commands import it from here)
 
 
 def exit_on_user_error(main: typing.Callable) -> typing.Callable:
     """Decorate a command's `main`: a `UserInputError` becomes `error: <message>` and exit status 2;
-    an interrupt (Ctrl-C, or SIGTERM under `interrupt_on_sigterm`) that the command did not handle
+    an interrupt (Ctrl-C, or SIGTERM under `signals.interrupt_on_sigterm`) that the command did not handle
     itself, i.e. before it wrote anything, one line and status 130."""
 
     @functools.wraps(main)

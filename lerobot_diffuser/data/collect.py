@@ -38,7 +38,8 @@ from lerobot.utils.constants import (
 )
 from tqdm import tqdm
 
-from lerobot_diffuser.cli import check_config_file, exit_on_user_error, interrupt_on_sigterm
+from lerobot_diffuser.cli import check_config_file, exit_on_user_error
+from lerobot_diffuser.signals import interrupt_on_sigterm
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.card import card_kwargs, write_card
 from lerobot_diffuser.data.check import check_dataset_files

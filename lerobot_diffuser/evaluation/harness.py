@@ -33,7 +33,8 @@ from pathlib import Path
 import draccus
 import numpy as np
 
-from lerobot_diffuser.cli import check_config_file, exit_on_user_error, interrupt_on_sigterm
+from lerobot_diffuser.cli import check_config_file, exit_on_user_error
+from lerobot_diffuser.signals import interrupt_on_sigterm
 from lerobot_diffuser.errors import EvaluationError
 from lerobot_diffuser.evaluation.config import BUILTIN, EvalConfig
 from lerobot_diffuser.evaluation.panel import SEEDS_FLAG, check_disjoint, describe_panel, parse_seed_panel, raw_seed_spec
