@@ -11,6 +11,14 @@ import lerobot_diffuser  # noqa: F401  (registers the policy and env types, as L
 CONFIGS = Path(__file__).parent.parent / "configs"
 
 
+def trained_by(location: str) -> str | None:
+    """The configs/train output_dir that makes a row's checkpoint: the output_dir itself or one of its checkpoints/."""
+    for output_dir in (json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")):
+        if location == output_dir or location.startswith(output_dir + "/checkpoints/"):
+            return output_dir
+    return None
+
+
 @pytest.mark.parametrize("path", sorted((CONFIGS / "train").glob("*.json")), ids=lambda p: p.stem)
 def test_train_configs_parse_as_lerobot_train_configs(path):
     from lerobot.configs.train import TrainPipelineConfig
@@ -35,9 +43,8 @@ def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
     from lerobot_diffuser.evaluation.panel import parse_seed_panel
 
     cfg = draccus.parse(EvalConfig, str(path), args=[])
-    trained = {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")}
     rows = {name: split_row_source(name, source) for name, source in cfg.policies.items() if source != "builtin"}
-    assert {location for location, _ in rows.values()} <= trained
+    assert {name: location for name, (location, _) in rows.items() if trained_by(location) is None} == {}
     panel = set(parse_seed_panel(cfg.seeds))
     # results on the held-out test panel; tuning on (part of) the validation panel, never the other way round
     if "validation" in path.stem:
@@ -53,5 +60,5 @@ def test_every_trained_config_is_evaluated_somewhere():
     used = set()
     for path in (CONFIGS / "eval").glob("*.yaml"):
         cfg = draccus.parse(EvalConfig, str(path), args=[])
-        used |= {split_row_source(n, s)[0] for n, s in cfg.policies.items() if s != "builtin"}
+        used |= {trained_by(split_row_source(n, s)[0]) for n, s in cfg.policies.items() if s != "builtin"}
     assert {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")} <= used
