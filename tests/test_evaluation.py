@@ -78,6 +78,8 @@ def test_artifact_replay_rerun_and_determinism(reach_checkpoint, first_run, tmp_
     assert all(f["label"] in ("perception", "representation", "dynamics", "planning", "control", "data_coverage",
                               "timing", "evaluation") and f["evidence"] for f in failures)
     assert "## Postmortem" in (out / "report.md").read_text()
+    # Every perturbed row is n/a, so there is no "Against `none`" comparison to print (not an empty table).
+    assert "## Against" not in (out / "report.md").read_text()
     assert "disagreement" in metrics["diffuser|none"] and metrics["mpc|none"]["disagreement"] is None
 
     # --replay re-renders the report from the artifact alone.
@@ -169,6 +171,7 @@ def test_edge_grasp_expert_row_and_mpc_not_applicable_with_its_reason(tmp_path):
     assert "ObstacleReach" in metrics["not_applicable"]["expert|obstacle_shift=0.03"]
     assert "EdgeGrasp" in metrics["not_applicable"]["mpc|none"]
     assert "mpc" not in {key.split("|")[0] for key in metrics["rows"]}
+    assert "| expert | platform_raise=0.03 |" in (out / "report.md").read_text().split("## Against `none`")[1]
 
 
 def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):

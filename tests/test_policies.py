@@ -362,3 +362,54 @@ def test_decision_diffusers_observed_state_actions_pass_the_plans_filters(pusht_
     assert bool(((sent >= low - 1e-5) & (sent <= high + 1e-5)).all())
     assert record.rejected_corrections == [1]
     np.testing.assert_allclose(record.executed_actions[0, 1], record.candidate_actions[0, record.chosen_index[0], 1], atol=1e-5)
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+@pytest.mark.parametrize("mask", [True, False])
+def test_states_padded_past_the_episode_end_carry_no_loss(policy_type, mask, pusht_state_dataset):
+    """A window that runs past its episode's end is padded by LeRobot with copies of the last frame,
+    recorded before the final action: learned, they teach plans to stop short of the goal."""
+    policy, _, preprocessor, _, dataset = policy_and_batch(policy_type, pusht_state_dataset, do_mask_loss_for_padding=mask)
+    last = dataset.meta.episodes["dataset_to_index"][0] - 1  # the first episode's last frames
+    samples = [dataset[i] for i in range(last - 5, last + 1)]
+    batch = preprocessor(torch.utils.data.default_collate(samples))
+    pad = batch[f"{OBS_STATE}_is_pad"][:, policy.config.n_obs_steps - 1 :]  # (B, H) future frames
+    assert pad.any() and (~pad).any()
+
+    outputs = {}
+    model = policy.model
+    model.unet.register_forward_hook(lambda module, args, out: outputs.setdefault("unet", out.retain_grad() or out))
+    if policy_type == "decision_diffuser":  # its inverse dynamics learns from (s_t, s_t+1) pairs
+        model.inverse_dynamics.register_forward_hook(lambda module, args, out: outputs.setdefault("id", out.retain_grad() or out))
+    torch.manual_seed(0)
+    policy.forward(batch)[0].backward()
+    grad = outputs["unet"].grad.abs().sum(dim=-1) if policy_type == "decision_diffuser" else \
+        outputs["unet"].grad[..., model.action_dim :].abs().sum(dim=-1)  # (B, H): the state columns
+    grad, next_pad = grad[:, 1:], pad[:, 1:]  # step 0 is the inpainted current state: never a loss
+    assert (grad[~next_pad] > 0).all()
+    assert (grad[next_pad] == 0).all() == mask
+    if policy_type == "decision_diffuser":  # the pair (last frame, its copy) is not a transition
+        pair_grad = outputs["id"].grad.abs().sum(dim=-1)  # (B, H - 1)
+        assert (pair_grad[next_pad] == 0).all() == mask and (pair_grad[~pad[:, 1:]] > 0).all()
+
+
+def test_decision_diffuser_ranks_its_candidates_by_a_value_head_when_asked(pusht_state_dataset):
+    ranked, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, train_value=True, num_candidates=4)
+    loss, info = ranked.forward(batch)
+    assert info["value_loss"] > 0 and loss.requires_grad
+    record = ranked.eval().plan(current_observation(batch))
+    assert record.scores.shape == (8, 4) and np.isfinite(record.scores).all()
+    np.testing.assert_array_equal(record.chosen_index, record.scores.argmax(axis=1))
+    unranked, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, num_candidates=4)
+    assert unranked.model.value_head is None  # the paper's: the first feasible candidate runs
+    record = unranked.eval().plan(current_observation(batch))
+    assert (record.chosen_index == 0).all()
+
+
+def test_decision_diffuser_value_head_without_returns_is_refused_with_the_fix():
+    config = dataclasses.replace(make_config("decision_diffuser"), train_value=True)
+    config.input_features = {OBS_STATE: PolicyFeature(type=FeatureType.STATE, shape=(2,)),
+                             "observation.episode_return": PolicyFeature(type=FeatureType.STATE, shape=(1,))}
+    config.output_features = {ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(2,))}
+    with pytest.raises(ValueError, match="--policy.train_value=true needs the returns-to-go feature `observation.return_to_go`"):
+        config.validate_features()

@@ -204,14 +204,13 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
     if na:
         lines.append("\n## Not applicable\n")
         lines += [f"- `{k.split('|')[0]}` under `{k.split('|')[1]}`: {reason}" for k, reason in na.items()]
-    lines.append("\n## Against `none`\n")
-    lines.append("| policy | perturbation | success change (points) | collision-rate change (points) |\n|---|---|---|---|")
-    for row in rows.values():
-        base = rows.get(f"{row['policy']}|none")
-        if row["perturbation"] == "none" or base is None:
-            continue
-        lines.append(f"| {row['policy']} | {row['perturbation']} | {_delta(row, base, 'success_rate')} | "
-                     f"{_delta(row, base, 'collision_rate')} |")
+    against = [(row, rows[f"{row['policy']}|none"]) for row in rows.values()
+               if row["perturbation"] != "none" and f"{row['policy']}|none" in rows]
+    if against:  # a run without perturbations (or without their clean twins) has nothing to compare
+        lines.append("\n## Against `none`\n")
+        lines.append("| policy | perturbation | success change (points) | collision-rate change (points) |\n|---|---|---|---|")
+        lines += [f"| {row['policy']} | {row['perturbation']} | {_delta(row, base, 'success_rate')} | "
+                  f"{_delta(row, base, 'collision_rate')} |" for row, base in against]
     lines += _disagreement_section(rows)
     lines += _value_section(rows)
     lines.append("\n## Postmortem: failed episodes by label\n")

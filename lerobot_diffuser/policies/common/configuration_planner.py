@@ -85,7 +85,12 @@ class PlannerConfig(DiffusionConfig):
     # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1]; None = the observed state as it is (default None).
     state_filter_gain: float | None = None
 
-    # Zero loss on actions padded past the episode end (padded states repeat the last state).
+    # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.
+    value_key: str = "observation.return_to_go"
+    # Channels of the value head (two residual stages of value_hidden_dim / 2 and value_hidden_dim).
+    value_hidden_dim: int = 128
+
+    # Zero loss on actions and planned states padded past the episode end (LeRobot repeats the last frame there, which a demonstration records before its final action; learning the copies makes plans stop short of the goal) (default true).
     do_mask_loss_for_padding: bool = True
 
     # Decay per optimiser step of the weight average that plans (both papers: 0.995); 0 or None = plan with the trained weights (default 0.995).
@@ -110,6 +115,16 @@ class PlannerConfig(DiffusionConfig):
             raise ValueError(
                 f"`n_action_steps` ({self.n_action_steps}) must be <= `horizon` ({self.horizon}): the planner "
                 f"can only execute actions it planned. Lower --policy.n_action_steps or raise --policy.horizon."
+            )
+        # The value head's two stages have value_hidden_dim / 2 and value_hidden_dim channels, each
+        # group-normalised in n_groups groups (networks.ValueHead).
+        half = self.value_hidden_dim // 2
+        if self.value_hidden_dim < 2 or self.value_hidden_dim % 2 or half % self.n_groups:
+            good = 2 * self.n_groups * max(1, round(self.value_hidden_dim / (2 * self.n_groups)))
+            raise ValueError(
+                f"`value_hidden_dim` ({self.value_hidden_dim}) must be even with value_hidden_dim / 2 a multiple of "
+                f"n_groups ({self.n_groups}): the value head's stages of {half} and {self.value_hidden_dim} channels "
+                f"are group-normalised in {self.n_groups} groups. Use e.g. --policy.value_hidden_dim={good}."
             )
         if self.n_action_steps < 1 or self.n_obs_steps < 1:
             raise ValueError("`n_action_steps` and `n_obs_steps` must be >= 1.")
@@ -234,6 +249,18 @@ class PlannerConfig(DiffusionConfig):
         if self.input_features and key in self.input_features:
             self.condition_features = {**(self.condition_features or {}), key: self.input_features.pop(key)}
         return bool(self.condition_features) and key in self.condition_features
+
+    def check_value_feature(self) -> bool:
+        """Whether the dataset has `value_key` (taken as a condition); a value head asked for
+        (`train_value=true`) without it is refused with the fix."""
+        has_value = self.take_condition_feature(self.value_key)
+        if getattr(self, "train_value", None) and not has_value:
+            raise ValueError(
+                f"--policy.train_value=true needs the returns-to-go feature `{self.value_key}`, which the "
+                f"dataset lacks. Label it first with `{RETURN_LABEL_COMMAND}`, or pass "
+                "--policy.train_value=false."
+            )
+        return has_value
 
     @property
     def planned_state_features(self) -> dict:

@@ -13,6 +13,7 @@ from lerobot.policies.diffusion.modeling_diffusion import (
 from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
+from lerobot_diffuser.policies.common import inference_graph
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 
 
@@ -65,6 +66,18 @@ class ValueHead(nn.Module):
     which the sampler cannot change: its gradient with respect to the plan was ~3e-4 per entry on
     PushT, leaving guidance and ranking inert.
     """
+
+    @classmethod
+    def for_planner(cls, transition_dim: int, config: PlannerConfig) -> "ValueHead":
+        """The head a planner config asks for (`value_hidden_dim`, the U-Net's time embedding, kernel and groups)."""
+        return cls(transition_dim, config.horizon, config.value_hidden_dim, config.diffusion_step_embed_dim,
+                   config.kernel_size, config.n_groups)
+
+    def rank(self, trajectories: Tensor, frozen: bool) -> Tensor:
+        """(B, N, H, D) finished plans -> (B, N) values at t = 0, the candidates' ranking scores."""
+        flat = trajectories.flatten(0, 1)
+        t0 = torch.zeros(flat.shape[0], dtype=torch.long, device=flat.device)
+        return inference_graph.run(self, flat, t0, enabled=frozen).reshape(trajectories.shape[:2])
 
     def __init__(
         self, transition_dim: int, horizon: int, hidden_dim: int, time_embed_dim: int, kernel_size: int, n_groups: int

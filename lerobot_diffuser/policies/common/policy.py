@@ -52,6 +52,13 @@ def planned_states(batch: dict[str, Tensor], config: PlannerConfig) -> Tensor:
     return torch.cat([batch[key] for key in config.planned_state_features], dim=-1)
 
 
+def padded_states(batch: dict[str, Tensor], config: PlannerConfig) -> Tensor | None:
+    """(B, T): whether each frame of the planned-state window lies past its episode's end, where
+    LeRobot repeats the last frame (its `{key}_is_pad` masks); None for a batch without them."""
+    masks = [batch[f"{key}_is_pad"] for key in config.planned_state_features if f"{key}_is_pad" in batch]
+    return torch.stack(masks).any(dim=0) if masks else None
+
+
 def current_value(batch: dict[str, Tensor], key: str, n_obs_steps: int) -> Tensor:
     """A per-frame scalar label (e.g. returns-to-go) at the current step, as (B,): `lerobot-train`
     loads it unwindowed, (B,) or (B, 1) (see `PlannerConfig.delta_indices_for`); a batch windowed

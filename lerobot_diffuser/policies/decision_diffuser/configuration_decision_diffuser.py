@@ -68,7 +68,11 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible
-            one runs.
+            one runs, or with a value head the feasible one it values most.
+        train_value: train a value head (Diffuser's `ValueHead`, on the planned states alone) that
+            regresses `value_key` (default "observation.return_to_go") from clean data windows and
+            ranks the candidates at inference (default False: Ajay et al. rank nothing). It costs one
+            value-head pass over the candidates per plan; it does not guide the sampler.
         feasibility: explicit checks that decide which candidate may run (`--policy.feasibility.*`,
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
@@ -114,6 +118,9 @@ class DecisionDiffuserConfig(PlannerConfig):
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
 
+    # Train a value head on the planned states (the return-to-go of value_key, from clean data windows) that ranks the num_candidates plans, the best feasible one running; the paper ranks nothing (default false).
+    train_value: bool = False
+
     # DDIM stochasticity; 1 = DDPM's noise at every step, which sampling_temperature scales as the paper's sampler does (default 1.0).
     ddim_eta: float = 1.0
     # Reverse steps at planning time, chosen in the closed loop on the validation panel (default 5).
@@ -158,6 +165,8 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     def validate_features(self) -> None:
         super().validate_features()
+        if self.train_value:
+            self.check_value_feature()
         if self.num_candidates is None:  # the shared field allows None for Diffuser's value-head default
             self.num_candidates = 1
         if self.conditions:

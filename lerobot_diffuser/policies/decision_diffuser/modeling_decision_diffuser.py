@@ -14,12 +14,14 @@ from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.common.networks import (
     InverseDynamics,
     ReturnCondition,
+    ValueHead,
     make_temporal_unet,
 )
 from lerobot_diffuser.policies.common.policy import (
     PlannedCandidates,
     PlannerPolicy,
     current_value,
+    padded_states,
     planned_states,
 )
 from lerobot_diffuser.policies.common.sampler import (
@@ -50,6 +52,7 @@ class DecisionDiffuserModel(nn.Module):
             self.encoder.output_dim if config.inverse_dynamics_observation else 0, config.inverse_dynamics_hidden_dim,
         )
         self.noise_scheduler = make_noise_scheduler(config)
+        self.value_head = ValueHead.for_planner(self.state_dim, config) if config.train_value else None
 
     def encode(self, batch: dict[str, Tensor]) -> Tensor:
         return self.encoder(batch)
@@ -88,6 +91,14 @@ class DecisionDiffuserModel(nn.Module):
         prediction = self.unet(noisy, timesteps, global_cond=global_cond)
         target = states if config.prediction_type == "sample" else noise
         weights = (~mask).float()
+        # LeRobot pads a window past the episode's end with copies of its last frame, which a
+        # demonstration records *before* the action that succeeds (on ObstacleReach 3.0-4.2 cm from
+        # the target, outside the 3 cm success radius): learning those copies teaches plans to stop
+        # short of the goal. No loss on them, as on padded actions.
+        pad = padded_states(batch, config) if config.do_mask_loss_for_padding else None
+        if pad is not None:
+            pad = pad[:, n_obs - 1 :]
+            weights = weights * (~pad)[..., None]
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / weights.sum()
 
         # Inverse dynamics on the data's own consecutive states (Ajay et al. train it on real transitions).
@@ -96,9 +107,18 @@ class DecisionDiffuserModel(nn.Module):
         valid = torch.ones_like(action_error)
         if config.do_mask_loss_for_padding and "action_is_pad" in batch:
             valid = (~batch["action_is_pad"][:, :-1]).float()
+        if pad is not None:  # a pair whose next state is a padded copy is not a transition
+            valid = valid * (~pad[:, 1:]).float()
         inverse_dynamics_loss = (action_error * valid).sum() / valid.sum().clamp_min(1)
         loss = diffusion_loss + config.inverse_dynamics_weight * inverse_dynamics_loss
-        return loss, {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}
+        info = {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}
+        if self.value_head is not None:
+            # It only ranks finished plans, so it learns from clean windows (t = 0), not noisy ones.
+            value = self.value_head(states, torch.zeros(states.shape[0], dtype=torch.long, device=states.device))
+            value_loss = F.mse_loss(value, current_value(batch, config.value_key, n_obs))
+            info["value_loss"] = value_loss.item()
+            loss = loss + value_loss
+        return loss, info
 
     def plan(
         self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None, init_trajectory=None
@@ -142,6 +162,7 @@ class DecisionDiffuserModel(nn.Module):
             warm_start_timestep=config.warm_start_timestep,
         )
         actions = self.inverse_dynamics(states.flatten(0, 1), global_cond.repeat_interleave(num_candidates, dim=0))
+        scores = self.value_head.rank(states, config.frozen_inference) if self.value_head is not None else None
         conditioning = {"target_return": config.target_return, "guidance_weight": config.guidance_weight}
         if k > 1:
             conditioning = {"conditions": dict(zip(config.condition_keys, config.targets, strict=True)),
@@ -149,7 +170,7 @@ class DecisionDiffuserModel(nn.Module):
         return PlannedCandidates(
             actions=actions.reshape(batch_size, num_candidates, *actions.shape[1:]),
             states=states,
-            scores=None,
+            scores=scores,
             conditioning=conditioning,
             trajectories=states,
         )

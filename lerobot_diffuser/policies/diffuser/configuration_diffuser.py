@@ -63,7 +63,9 @@ class DiffuserConfig(PlannerConfig):
             the schedule's at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10
             steps over 100; Ajay et al. warm-start with 20 of 100).
         action_weight: loss weight of the first planned action (paper: 10).
-        do_mask_loss_for_padding: zero loss on actions padded past the episode end (default True).
+        do_mask_loss_for_padding: zero loss on actions and planned states padded past the episode
+            end (default True). LeRobot pads with copies of the last frame, which a demonstration
+            records before its final, successful action: learned, they teach plans to stop short.
 
     Weight average (both papers plan with an exponential moving average of the weights):
         ema_decay: decay per optimiser step (default 0.995, the papers' value; 0 or None = plan with
@@ -140,12 +142,8 @@ class DiffuserConfig(PlannerConfig):
     # Indices into the planned state [observation.state, environment_state] that the goal fixes; None = the first len(goal).
     goal_state_dims: list[int] | None = None
 
-    # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.
-    value_key: str = "observation.return_to_go"
     # Train the value head: None = iff the dataset has value_key, true = require it, false = never.
     train_value: bool | None = None
-    # Channels of the value head (two residual stages of value_hidden_dim / 2 and value_hidden_dim).
-    value_hidden_dim: int = 128
     # Value-gradient step size in the paper's units (per unit of raw return; paper 0.1); 0 = unguided (default 0).
     guide_scale: float = 0.0
     # Value-gradient steps per reverse step (paper: 2).
@@ -157,28 +155,9 @@ class DiffuserConfig(PlannerConfig):
     # Recorded at training time from the dataset's meta/returns.json: the raw return scale that converts guide_scale (default None).
     value_normalisation: dict | None = None
 
-    def __post_init__(self):
-        super().__post_init__()
-        # The value head's two stages have value_hidden_dim / 2 and value_hidden_dim channels, each
-        # group-normalised in n_groups groups (networks.ValueHead).
-        half = self.value_hidden_dim // 2
-        if self.value_hidden_dim < 2 or self.value_hidden_dim % 2 or half % self.n_groups:
-            good = 2 * self.n_groups * max(1, round(self.value_hidden_dim / (2 * self.n_groups)))
-            raise ValueError(
-                f"`value_hidden_dim` ({self.value_hidden_dim}) must be even with value_hidden_dim / 2 a multiple of "
-                f"n_groups ({self.n_groups}): the value head's stages of {half} and {self.value_hidden_dim} channels "
-                f"are group-normalised in {self.n_groups} groups. Use e.g. --policy.value_hidden_dim={good}."
-            )
-
     def validate_features(self) -> None:
         super().validate_features()
-        has_value = self.take_condition_feature(self.value_key)
-        if self.train_value and not has_value:
-            raise ValueError(
-                f"--policy.train_value=true needs the returns-to-go feature `{self.value_key}`, which the "
-                f"dataset lacks. Label it first with `lerobot-diffuser-label-returns`, or pass "
-                "--policy.train_value=false."
-            )
+        has_value = self.check_value_feature()
         if self.train_value is None:
             self.train_value = has_value
         if self.num_candidates is None:

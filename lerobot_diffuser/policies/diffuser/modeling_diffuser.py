@@ -13,6 +13,7 @@ from lerobot_diffuser.policies.common.policy import (
     PlannedCandidates,
     PlannerPolicy,
     current_value,
+    padded_states,
     planned_states,
 )
 from lerobot_diffuser.policies.common.sampler import (
@@ -33,14 +34,7 @@ class DiffuserModel(nn.Module):
         self.encoder = ObservationEncoder(config)
         self.unet = make_temporal_unet(config, self.transition_dim, self.encoder.output_dim)
         self.noise_scheduler = make_noise_scheduler(config)
-        self.value_head = (
-            ValueHead(
-                self.transition_dim, config.horizon, config.value_hidden_dim, config.diffusion_step_embed_dim,
-                config.kernel_size, config.n_groups,
-            )
-            if config.train_value
-            else None
-        )
+        self.value_head = ValueHead.for_planner(self.transition_dim, config) if config.train_value else None
         # Janner et al.: the first action's loss is weighted by action_weight (paper: 10).
         loss_weights = torch.ones(config.horizon, self.transition_dim)
         loss_weights[0, : self.action_dim] = config.action_weight
@@ -74,11 +68,16 @@ class DiffuserModel(nn.Module):
         prediction = self.unet(noisy, timesteps, global_cond=global_cond)
         target = trajectory if self.config.prediction_type == "sample" else noise
 
-        # Inpainted entries are given, not predicted: no loss there. Padded actions: no loss either.
+        # Inpainted entries are given, not predicted: no loss there. Padded actions and states (copies
+        # past the episode's end, see DecisionDiffuserModel.compute_loss): no loss either.
         weights = self.loss_weights.expand_as(trajectory) * (~mask)
-        if self.config.do_mask_loss_for_padding and "action_is_pad" in batch:
+        if self.config.do_mask_loss_for_padding:
             pad = torch.zeros_like(mask)
-            pad[..., : self.action_dim] = batch["action_is_pad"][..., None]
+            if "action_is_pad" in batch:
+                pad[..., : self.action_dim] = batch["action_is_pad"][..., None]
+            state_pad = padded_states(batch, self.config)
+            if state_pad is not None:
+                pad[..., self.action_dim :] = state_pad[:, n_obs - 1 :, None]
             weights = weights * (~pad)
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / (weights > 0).sum().clamp_min(1)
         info = {"diffusion_loss": diffusion_loss.item()}
@@ -128,12 +127,7 @@ class DiffuserModel(nn.Module):
             init_trajectory=init_trajectory,
             warm_start_timestep=config.warm_start_timestep,
         )
-        scores = None
-        if self.value_head is not None:
-            flat = trajectories.flatten(0, 1)
-            t0 = torch.zeros(flat.shape[0], dtype=torch.long, device=flat.device)
-            scores = inference_graph.run(self.value_head, flat, t0, enabled=config.frozen_inference)
-            scores = scores.reshape(trajectories.shape[:2])
+        scores = self.value_head.rank(trajectories, config.frozen_inference) if self.value_head is not None else None
         conditioning = {"goal": None if goal is None else goal.detach().cpu().numpy(), "value_guidance": guide}
         return PlannedCandidates(
             actions=trajectories[..., : self.action_dim],
