@@ -1,9 +1,9 @@
 # The README's headline planners retrained with no loss on the states LeRobot pads past an
 # episode's end (configs/train/obstacle_reach_{diffuser,decision_diffuser}_4000.json, unchanged
-# recipes, this release's `do_mask_loss_for_padding`), at their defaults, next to the built-in
-# baselines, on the held-out `test` panel (50 seeds, disjoint from collection and from the
-# `validation` panel of obstacle_reach_validation_padding_mask.yaml), clean and under 1 cm of
-# observation noise.
+# recipes, this release's `do_mask_loss_for_padding`), at their defaults, on the held-out `test`
+# panel (50 seeds, disjoint from collection and from the `validation` panel of
+# obstacle_reach_validation_padding_mask.yaml), clean and under 1 cm of observation noise. The
+# built-in baselines on this panel: baselines.yaml (mpc and expert do not depend on training).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_padding_mask.yaml --workers=2
 env:
   type: robosuite
@@ -12,8 +12,6 @@ env:
 policies:
   diffuser: outputs/train/obstacle_reach_diffuser_4000
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000
-  mpc: builtin
-  expert: builtin
 seeds: test
 perturbations:
   - none
