@@ -250,11 +250,11 @@ class PlannerConfig(DiffusionConfig):
             self.condition_features = {**(self.condition_features or {}), key: self.input_features.pop(key)}
         return bool(self.condition_features) and key in self.condition_features
 
-    def check_value_feature(self) -> bool:
-        """Whether the dataset has `value_key` (taken as a condition); a value head asked for
-        (`train_value=true`) without it is refused with the fix."""
+    def check_value_feature(self, required: bool) -> bool:
+        """Whether the dataset has `value_key` (taken as a condition); a value head `required`
+        (`--policy.train_value=true`) without it is refused with the fix."""
         has_value = self.take_condition_feature(self.value_key)
-        if getattr(self, "train_value", None) and not has_value:
+        if required and not has_value:
             raise ValueError(
                 f"--policy.train_value=true needs the returns-to-go feature `{self.value_key}`, which the "
                 f"dataset lacks. Label it first with `{RETURN_LABEL_COMMAND}`, or pass "

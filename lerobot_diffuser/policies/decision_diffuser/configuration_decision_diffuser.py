@@ -166,7 +166,7 @@ class DecisionDiffuserConfig(PlannerConfig):
     def validate_features(self) -> None:
         super().validate_features()
         if self.train_value:
-            self.check_value_feature()
+            self.check_value_feature(required=True)
         if self.num_candidates is None:  # the shared field allows None for Diffuser's value-head default
             self.num_candidates = 1
         if self.conditions:

@@ -157,7 +157,7 @@ class DiffuserConfig(PlannerConfig):
 
     def validate_features(self) -> None:
         super().validate_features()
-        has_value = self.check_value_feature()
+        has_value = self.check_value_feature(required=bool(self.train_value))
         if self.train_value is None:
             self.train_value = has_value
         if self.num_candidates is None:
