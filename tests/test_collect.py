@@ -115,8 +115,8 @@ def test_ctrl_c_then_resume_equals_an_uninterrupted_run_and_nothing_is_clobbered
     interrupted, straight = tmp_path / "interrupted", tmp_path / "straight"
     real_run_episode = collect_module.run_episode
 
-    def ctrl_c_in_second_episode(env, expert, dataset, seed, rng):
-        return real_run_episode(env, expert, _CtrlCAfter(dataset, 3) if seed == 1 else dataset, seed, rng)
+    def ctrl_c_in_second_episode(env, expert, dataset, seed, rng, hold_steps):
+        return real_run_episode(env, expert, _CtrlCAfter(dataset, 3) if seed == 1 else dataset, seed, rng, hold_steps)
 
     monkeypatch.setattr(collect_module, "run_episode", ctrl_c_in_second_episode)
     with pytest.raises(SystemExit, match=r"holds 1 complete episodes.*--resume=true"):
@@ -142,6 +142,46 @@ def test_ctrl_c_then_resume_equals_an_uninterrupted_run_and_nothing_is_clobbered
     (tmp_path / "not_a_dataset" / "notes.txt").write_text("mine")
     with pytest.raises(CollectionError, match="not a LeRobot dataset"):
         collect(_state_only(tmp_path / "not_a_dataset", 1, overwrite=True))
+
+
+def test_hold_steps_record_states_inside_the_success_region(tmp_path):
+    """Without --hold_steps no recorded state meets the success check (an episode ends with the
+    observation before its successful action); with it, the same episodes go on holding at the target."""
+    from lerobot_diffuser.envs.obstacle_reach import ObstacleReachLayout
+
+    radius = ObstacleReachLayout().success_radius
+    env = RobosuiteEnvConfig(task="ObstacleReach", obs_type="state", episode_length=120)
+    collect(CollectConfig(env=env, episodes=2, repo_id="local/plain", root=tmp_path / "plain"))
+    collect(CollectConfig(env=env, episodes=2, repo_id="local/held", root=tmp_path / "held", hold_steps=3))
+    plain, held = _frames(tmp_path / "plain"), _frames(tmp_path / "held")
+    records = [json.loads(line) for line in (tmp_path / "held/meta/collection_episodes.jsonl").open()]
+    for record in records:
+        p = plain[plain["episode_index"] == record["episode_index"]]
+        h = held[held["episode_index"] == record["episode_index"]]
+        assert record["success"] and record["held_steps"] == 3 and len(h) == len(p) + 3 == record["length"]
+        for key in ("observation.state", "action"):
+            np.testing.assert_array_equal(np.stack(h[key])[: len(p)], np.stack(p[key]))
+        distance = lambda frames: np.linalg.norm(  # noqa: E731
+            np.stack(frames["observation.state"])[:, :3] - np.stack(frames["observation.environment_state"])[:, :3], axis=1
+        )
+        assert (distance(p) >= radius).all()
+        assert (distance(h)[len(p) :] < radius).all()
+        np.testing.assert_array_equal(np.stack(h["next.success"]).ravel()[len(p) - 1 :], True)
+        done = np.stack(h["next.done"]).ravel()
+        assert done[-1] and not done[:-1].any()
+    card = (tmp_path / "held/README.md").read_text()
+    assert "--hold_steps=3" in card and "goes on for 3 frames after success" in card
+
+    # A collection made before the flag existed resumes as hold_steps=0; other values are refused.
+    stored_path = tmp_path / "plain/meta/collection.json"
+    stored = json.loads(stored_path.read_text())
+    del stored["settings"]["hold_steps"]
+    stored_path.write_text(json.dumps(stored))
+    with pytest.raises(CollectionError, match=r"\['hold_steps'\]"):
+        collect(CollectConfig(env=env, episodes=3, repo_id="local/plain", root=tmp_path / "plain", resume=True, hold_steps=3))
+    collect(CollectConfig(env=env, episodes=3, repo_id="local/plain", root=tmp_path / "plain", resume=True))
+    with pytest.raises(ValueError, match="--hold_steps=-1 must be 0 or more"):
+        CollectConfig(hold_steps=-1)
 
 
 def test_bad_input_names_the_flag_and_the_choices():

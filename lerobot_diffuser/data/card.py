@@ -43,6 +43,14 @@ def _pct(x: float) -> str:
     return f"{100.0 * x:.1f}%"
 
 
+def _episode_end(env: dict, hold_steps: int) -> str:
+    if not env["terminate_on_success"]:
+        return "runs to the cap"
+    if not hold_steps:
+        return "ends on success: the last frame is the observation before the successful action"
+    return f"goes on for {hold_steps} frames after success, the expert holding at its goal"
+
+
 def describe_collection(collection: dict, episodes: list[dict]) -> str:
     n_episodes = len(episodes)
     n_frames = int(sum(e["length"] for e in episodes))
@@ -58,7 +66,7 @@ def describe_collection(collection: dict, episodes: list[dict]) -> str:
         f"- **Task string:** \"{collection['task_description']}\"",
         f"- **Episodes:** {n_episodes}  **Frames:** {n_frames}  **fps:** {env['fps']} "
         f"(one frame per control step; episode cap {env['episode_length']} steps, "
-        f"{'ends on success' if env['terminate_on_success'] else 'runs to the cap'})",
+        f"{_episode_end(env, collection.get('settings', {}).get('hold_steps', 0))})",
         f"- **Seeds:** episode i resets the env with seed {collection['seed']} + i",
         f"- **Success rate:** {_pct(success.mean()) if n_episodes else 'n/a'} of episodes",
         f"- **Collision rate:** {_pct(collided.mean()) if n_episodes else 'n/a'} of episodes have "

@@ -2,7 +2,7 @@
 
     lerobot-diffuser-collect --env.type=robosuite --env.task=ObstacleReach --episodes=200 \\
         --repo_id=local/obstacle_reach --root=DIR [--seed=0] [--use_videos=false] \\
-        [--expert.noise_std=0.05] [--overwrite=false | --resume=false] [--push_to_hub=false]
+        [--expert.noise_std=0.05] [--hold_steps=0] [--overwrite=false | --resume=false] [--push_to_hub=false]
 
 Episode i resets the env with seed `seed + i` and draws the expert's mode and noise from
 `SeedSequence([seed, i])`, so a collection is a pure function of its flags: `--resume=true`
@@ -11,6 +11,12 @@ one. An existing dataset is never silently extended or mixed: without `--resume`
 `--overwrite` the command refuses, and `--resume` refuses unless the stored collection settings
 (meta/collection.json) match the flags. Every episode is kept, successful or not (`next.success`
 says which). The dataset card (README.md) is rewritten after every run.
+
+A recorded frame is (observation, action, what followed the action), so an episode that ends on
+success ends with the observation *before* the successful action: no recorded state meets the
+success check. `--hold_steps=K` records K more steps after success with the expert holding at its
+goal (ordinary transitions: `next.success` holds on each, so a success-bonus label pays on each),
+which gives a planner of states a successful state to plan to.
 """
 
 
@@ -93,6 +99,8 @@ class CollectConfig:
     seed: int = 0
     # Scripted-expert settings.
     expert: ExpertConfig = field(default_factory=ExpertConfig)
+    # Frames recorded after the success check first holds, the expert holding at the goal (0: an episode ends with the observation before its successful action, as a LeRobot recording does, so no recorded state meets the success check; a planner of states then has no successful state to plan to).
+    hold_steps: int = 0
     # Store cameras as MP4 video (true) or as PNG images in the parquet files (false: small datasets decode faster).
     use_videos: bool = False
     # Delete an existing dataset at the root first.
@@ -115,6 +123,8 @@ class CollectConfig:
             )
         if self.episodes < 1:
             raise ValueError(f"--episodes={self.episodes} must be at least 1.")
+        if self.hold_steps < 0:
+            raise ValueError(f"--hold_steps={self.hold_steps} must be 0 or more (frames recorded after success).")
         if self.overwrite and self.resume:
             raise ValueError("--overwrite=true and --resume=true contradict each other; pass only one.")
         if "/" not in self.repo_id:
@@ -170,6 +180,8 @@ def reproduce_command(cfg: CollectConfig) -> str:
             if key in ("type", "task", "features", "features_map") or value == defaults[group].get(key):
                 continue
             args.append(f"--{group}.{key}={json.dumps(value) if isinstance(value, dict) else value}")
+    if cfg.hold_steps:
+        args.append(f"--hold_steps={cfg.hold_steps}")
     if cfg.use_videos:
         args.append("--use_videos=true")
     return "lerobot-diffuser-collect " + " ".join(shlex.quote(a) for a in args)
@@ -237,6 +249,7 @@ def _prepare_root(cfg: CollectConfig) -> tuple[bool, list[dict]]:
         stored = json.loads(stored_path.read_text())["settings"]
     except (json.JSONDecodeError, KeyError, TypeError):
         raise CollectionError(f"--resume=true: {stored_path} is damaged (no collection settings). {RECOLLECT}") from None
+    stored.setdefault("hold_steps", 0)  # collections from before --hold_steps existed recorded none
     wanted = collection_record(cfg, dataset_features(cfg.env, cfg.use_videos))["settings"]
     if stored != wanted:
         diff = sorted(k for k in set(stored) | set(wanted) if stored.get(k) != wanted.get(k))
@@ -253,15 +266,24 @@ def _prepare_root(cfg: CollectConfig) -> tuple[bool, list[dict]]:
     return True, records
 
 
-def run_episode(env, expert, dataset: LeRobotDataset | None, seed: int, episode_rng: np.random.Generator) -> dict:
+def run_episode(
+    env, expert, dataset: LeRobotDataset | None, seed: int, episode_rng: np.random.Generator, hold_steps: int = 0
+) -> dict:
+    """One expert episode; with `hold_steps`, that many more steps are taken (and recorded) after the
+    success check first holds, with the expert holding at its goal, unless the time limit comes first."""
     obs, _ = env.reset(seed=seed)
     mode = expert.reset(env.unwrapped.scene_info(), episode_rng)
     task = env.unwrapped.task_description
-    total, length = 0.0, 0
+    total, length, ending, held = 0.0, 0, False, 0
     while True:
-        action = expert.act(env.unwrapped.with_environment_state(obs))
+        state = env.unwrapped.with_environment_state(obs)
+        action = expert.hold(state) if ending else expert.act(state)
         next_obs, reward, terminated, truncated, info = env.step(action)
-        done = terminated or truncated
+        held += int(ending)
+        # `terminated` means the success check ended the episode (--env.terminate_on_success); the
+        # hold steps run after that, recorded as ordinary transitions, unless the time limit comes first.
+        ending = ending or terminated
+        done = truncated or (ending and held >= hold_steps)
         if dataset is not None:
             frame = {f"{OBS_IMAGES}.{cam}": img for cam, img in obs.get("pixels", {}).items()}
             frame[OBS_STATE] = obs["agent_pos"]
@@ -283,7 +305,8 @@ def run_episode(env, expert, dataset: LeRobotDataset | None, seed: int, episode_
         "seed": seed,
         "mode": mode,
         "length": length,
-        "success": bool(info["is_success"]),
+        "success": ending or bool(info["is_success"]),
+        "held_steps": held,
         "n_collisions": int(info["n_collisions"]),
         "return": float(total),
     }
@@ -322,7 +345,7 @@ def collect(cfg: CollectConfig) -> LeRobotDataset:
         with VideoEncodingManager(dataset), (root / EPISODES_FILE).open("a") as episode_log:
             for index in progress:
                 episode_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, index]))
-                record = run_episode(env, expert, dataset, cfg.seed + index, episode_rng)
+                record = run_episode(env, expert, dataset, cfg.seed + index, episode_rng, cfg.hold_steps)
                 dataset.save_episode()
                 record = {"episode_index": index, **record}
                 episode_log.write(json.dumps(record) + "\n")

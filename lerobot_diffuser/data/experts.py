@@ -130,6 +130,11 @@ class ScriptedExpert:
     def _plan(self, scene: dict[str, np.ndarray]) -> None:
         raise NotImplementedError
 
+    def hold(self, obs: dict) -> np.ndarray:
+        """The action after the task succeeded (lerobot-diffuser-collect --hold_steps): by default
+        the expert carries on (Lift and EdgeGrasp keep lifting with the gripper closed)."""
+        return self.act(obs)
+
     def _command(self, pos: np.ndarray, goal: np.ndarray, gripper: float) -> np.ndarray:
         delta = goal - pos
         norm = np.linalg.norm(delta)
@@ -190,6 +195,11 @@ class ObstacleReachExpert(ScriptedExpert):
                 self._recovered = True
         goal = self._waypoints.current(pos)
         return self._command(pos, goal, GRIPPER_CLOSED)
+
+    def hold(self, obs: dict) -> np.ndarray:
+        # At the target: stay there. `act` would read the standstill as a stall and climb away.
+        pos = np.asarray(obs["agent_pos"][:3], dtype=np.float64)
+        return self._command(pos, self._target, GRIPPER_CLOSED)
 
 
 class LiftExpert(ScriptedExpert):
