@@ -62,3 +62,30 @@ def test_a_graph_follows_the_weights_and_stays_out_of_training(pusht_state_datas
     with torch.no_grad():
         torch.testing.assert_close(inference_graph.run(unet, x, t, cond), unet(x, t, cond), rtol=1e-5, atol=1e-5)
     assert any(key[0][0] == tuple(x.shape) for key in shapes)
+
+
+def test_a_plan_reads_each_networks_weights_once(pusht_state_dataset, monkeypatch):
+    """The weights' versions are read once per network per plan, not at every denoising step;
+    a change between plans is still seen (test above)."""
+    policy, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset, batch_size=2, num_candidates=4)
+    policy.eval()
+    observation = current_observation(batch)
+    _chunk(policy, observation)
+    reads, calls = [], []
+    real_key, real_run = inference_graph._weights_key, inference_graph.run
+    monkeypatch.setattr(inference_graph, "_weights_key", lambda module: reads.append(module) or real_key(module))
+    monkeypatch.setattr(inference_graph, "run", lambda module, *a, **k: calls.append(module) or real_run(module, *a, **k))
+    _chunk(policy, observation)
+    unet = policy.planning_model.unet
+    assert calls.count(unet) > 1
+    assert reads.count(unet) == 1 and len(reads) == len(set(map(id, calls)))
+    with torch.no_grad():  # outside a plan: read at every call
+        inference_graph.run(unet, *_unet_inputs(policy))
+        inference_graph.run(unet, *_unet_inputs(policy))
+    assert reads.count(unet) == 3
+
+
+def _unet_inputs(policy):
+    model = policy.planning_model
+    x = torch.randn(2, policy.config.horizon, model.transition_dim)
+    return x, torch.full((2,), 4, dtype=torch.long), torch.randn(2, model.encoder.output_dim)

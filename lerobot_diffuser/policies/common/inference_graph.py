@@ -12,12 +12,16 @@ and the result was slower than eager (41 ms against 34 ms for 16 candidates).
 Used only where it is safe: CPU tensors, the module in eval mode, no autograd (value guidance
 differentiates through the value head and runs it eagerly), tensors only. A graph belongs to one
 input shape and one version of the weights (any in-place update of a parameter, as loading a
-state dict or the weight average does, makes a new one). If tracing fails, or a future PyTorch
+state dict or the weight average does, makes a new one). Reading the weights' versions walks the
+module tree (about 1 ms for the U-Net on this machine, against a 14 ms call), so inside `one_plan()`
+(which `PlannerPolicy.plan` enters: a plan updates no weights) each module's is read once. If tracing fails, or a future PyTorch
 drops these deprecated functions, the module runs eagerly from then on (one warning line).
 """
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import logging
 import warnings
 import weakref
@@ -28,6 +32,7 @@ from torch import Tensor, nn
 _GRAPHS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # module -> (weights key, {shape key: graph})
 _EAGER_ONLY: weakref.WeakSet = weakref.WeakSet()
 _MAX_SHAPES = 8
+_PLAN_KEYS: contextvars.ContextVar[dict | None] = contextvars.ContextVar("plan_weights_keys", default=None)
 
 
 class _Positional(nn.Module):
@@ -42,7 +47,34 @@ class _Positional(nn.Module):
 
 
 def _weights_key(module: nn.Module) -> tuple:
-    return tuple((id(t), t._version) for t in (*module.parameters(), *module.buffers()))
+    # Each submodule's own tensors: `module.parameters()` yields the same ones, at twice the cost
+    # (it builds a prefixed name and a memo entry for every tensor).
+    return tuple(
+        (id(t), t._version)
+        for m in module.modules()
+        for tensors in (m._parameters, m._buffers)
+        for t in tensors.values()
+        if t is not None
+    )
+
+
+@contextlib.contextmanager
+def one_plan():
+    """Within it, `run` reads each module's weights key once: for code that updates no weights."""
+    token = _PLAN_KEYS.set({})
+    try:
+        yield
+    finally:
+        _PLAN_KEYS.reset(token)
+
+
+def _current_weights_key(module: nn.Module) -> tuple:
+    keys = _PLAN_KEYS.get()
+    if keys is None:
+        return _weights_key(module)
+    if id(module) not in keys:
+        keys[id(module)] = (module, _weights_key(module))  # the module is kept so that its id stays its own
+    return keys[id(module)][1]
 
 
 def _build(module: nn.Module, args: tuple[Tensor, ...]):
@@ -63,7 +95,7 @@ def run(module: nn.Module, *args, enabled: bool = True) -> Tensor:
         or not all(isinstance(a, Tensor) and a.device.type == "cpu" for a in args)
     ):
         return module(*args)
-    weights = _weights_key(module)
+    weights = _current_weights_key(module)
     cached = _GRAPHS.get(module)
     if cached is None or cached[0] != weights:
         cached = (weights, {})

@@ -26,6 +26,7 @@ from lerobot_diffuser.feasibility.collision import MujocoScene
 from lerobot_diffuser.feasibility.filters import CandidateBatch
 from lerobot_diffuser.plan_record import PlanRecord, path_disagreement, score_disagreement
 from lerobot_diffuser.feasibility.selection import build_filters, select
+from lerobot_diffuser.policies.common import inference_graph
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.ema import WeightAverage
 from lerobot_diffuser.policies.common.input_guard import StateGuard
@@ -238,15 +239,16 @@ class PlannerPolicy(PreTrainedPolicy):
         resamples, denoise_s, filter_s = 0, 0.0, 0.0
         while True:
             t0 = time.perf_counter()
-            candidates = model.plan(
-                history,
-                global_cond,
-                goal=goal,
-                num_candidates=self.config.num_candidates,
-                generator=generator,
-                noise=noise,
-                init_trajectory=init_trajectory,
-            )
+            with inference_graph.one_plan():
+                candidates = model.plan(
+                    history,
+                    global_cond,
+                    goal=goal,
+                    num_candidates=self.config.num_candidates,
+                    generator=generator,
+                    noise=noise,
+                    init_trajectory=init_trajectory,
+                )
             t1 = time.perf_counter()
             physical = self._physical(candidates)
             selection = select(CandidateBatch(*physical), self._numpy(candidates.scores), filters, feasibility, deadline)
