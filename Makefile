@@ -35,7 +35,7 @@ demo: $(STAMP)
 	$(PY) -m lerobot_diffuser.demo
 
 test: $(STAMP)
-	$(PY) -m pytest -q -x tests
+	$(PY) -m pytest -q -x --durations=15 tests
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_planning.py

@@ -1,7 +1,7 @@
-# The three learned policies retrained on demonstrations that go on for 4 frames after success,
-# the expert holding at the target (`lerobot-diffuser-collect --hold_steps=4`, configs/README.md;
-# configs/train/obstacle_reach_{diffusion,diffuser,decision_diffuser}_hold_4000.json, the 4000-step
-# recipes otherwise unchanged), at their defaults, on the held-out `test` panel (50 seeds, disjoint
+# Both planners retrained on demonstrations that go on for 4 frames after success, the expert
+# holding at the target (`lerobot-diffuser-collect --hold_steps=4`, configs/README.md;
+# configs/train/obstacle_reach_{diffuser,decision_diffuser}_hold_4000.json, the 4000-step recipes
+# otherwise unchanged; ..._diffusion_hold_4000.json is Diffusion Policy's, not run here), at their defaults, on the held-out `test` panel (50 seeds, disjoint
 # from collection and from the `validation` panel), clean and under 1 cm of observation noise.
 # Without held frames no recorded state is inside the 3 cm success radius (an episode ends with the
 # observation before its successful action): obstacle_reach_4000_padding_mask.yaml is that run.
@@ -11,7 +11,6 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  diffusion: outputs/train/obstacle_reach_diffusion_hold_4000
   diffuser: outputs/train/obstacle_reach_diffuser_hold_4000
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_4000
 seeds: test
