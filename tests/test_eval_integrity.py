@@ -77,6 +77,15 @@ def test_panels_parse_every_documented_form_and_refuse_empty_or_reversed_ranges(
         parse_seed_panel(125)  # what draccus hands over for an unquoted 2:5
 
 
+@pytest.mark.parametrize("name", ["dd/new", "dd__old", "a|b", "_x", "my row"])
+def test_a_row_name_that_would_name_files_wrongly_is_refused(name, tmp_path):
+    from lerobot_diffuser.evaluation.config import EvalConfig
+
+    with pytest.raises(EvaluationError, match=r"row name .* is not a plain name.*e\.g\."):
+        EvalConfig(policies={name: "outputs/train/x"}, output_dir=tmp_path / "out")
+    EvalConfig(policies={"dd_new.v2-b": "outputs/train/x"}, output_dir=tmp_path / "out")
+
+
 def test_the_command_runs_the_panel_written_and_prints_it(tmp_path):
     out = tmp_path / "expert"
     result = run_cli("lerobot-diffuser-eval", *ENV, "--policies={expert: builtin}", "--seeds=2:5", "--max_steps=2",

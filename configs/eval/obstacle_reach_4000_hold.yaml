@@ -1,7 +1,7 @@
 # Both planners retrained on demonstrations that go on for 4 frames after success, the expert
 # holding at the target (`lerobot-diffuser-collect --hold_steps=4`, configs/README.md;
 # configs/train/obstacle_reach_{diffuser,decision_diffuser}_hold_4000.json, the 4000-step recipes
-# otherwise unchanged; ..._diffusion_hold_4000.json is Diffusion Policy's, not run here), at their defaults, on the held-out `test` panel (50 seeds, disjoint
+# otherwise unchanged), at their defaults, on the held-out `test` panel (50 seeds, disjoint
 # from collection and from the `validation` panel), clean and under 1 cm of observation noise.
 # Without held frames no recorded state is inside the 3 cm success radius (an episode ends with the
 # observation before its successful action): obstacle_reach_4000_padding_mask.yaml is that run.

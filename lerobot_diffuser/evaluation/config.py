@@ -11,6 +11,7 @@ Kept free of torch, robosuite and MuJoCo imports so that `--help` and argument e
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -136,6 +137,13 @@ class EvalConfig:
                 "--policies='{dd: outputs/train/dd/checkpoints/last/pretrained_model, mpc: builtin}'."
             )
         for name, source in self.policies.items():
+            # A row's name is part of its file names (parts/<row>__<perturbation>__<seed>.parquet) and of its
+            # metrics keys (<row>|<perturbation>): letters, digits, '.', '-' and single '_' only.
+            if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]*", str(name)) or "__" in str(name):
+                raise EvaluationError(
+                    f"--policies: row name {name!r} is not a plain name; use letters, digits, '.', '-' and single "
+                    f"'_' (it names the row's files), e.g. {re.sub(r'[^A-Za-z0-9.-]+', '_', str(name)).strip('_') or 'row1'!r}."
+                )
             if source == BUILTIN and name not in BUILTIN_POLICIES:
                 raise EvaluationError(
                     f"--policies: {name}: builtin is only available for {', '.join(BUILTIN_POLICIES)}; "
