@@ -1,0 +1,17 @@
+# Decision Diffuser on the held demonstrations with its inverse dynamics trained on next states perturbed
+# by noise of std 0.05 in normalised units (about 1 cm, the planner's own error;
+# configs/train/obstacle_reach_decision_diffuser_hold_id_noise_4000.json), the observation embedding
+# kept: on the `validation` panel, next to obstacle_reach_validation_decision_diffuser_hold.yaml's
+# default row. Its near misses push toward the target at half the demonstrations' action; an inverse
+# dynamics that can trust the planned step less leans more on the observation.
+#   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_validation_decision_diffuser_hold_id_noise.yaml --workers=2
+env:
+  type: robosuite
+  task: ObstacleReach
+  obs_type: state
+policies:
+  dd_hold_id_noise: outputs/train/obstacle_reach_decision_diffuser_hold_id_noise_4000
+seeds: validation
+perturbations:
+  - none
+output_dir: outputs/eval/obstacle_reach_validation_decision_diffuser_hold_id_noise
