@@ -14,8 +14,9 @@ differentiates through the value head and runs it eagerly), tensors only. A grap
 input shape and one version of the weights (any in-place update of a parameter, as loading a
 state dict or the weight average does, makes a new one). Reading the weights' versions walks the
 module tree (about 1 ms for the U-Net on this machine, against a 14 ms call), so inside `one_plan()`
-(which `PlannerPolicy.plan` enters: a plan updates no weights) each module's is read once. If tracing fails, or a future PyTorch
-drops these deprecated functions, the module runs eagerly from then on (one warning line).
+(which `PlannerPolicy.plan` enters: a plan updates no weights) each module's is read once. If
+tracing fails, or a future PyTorch drops these deprecated functions, the module runs eagerly from
+then on (one warning line).
 """
 
 from __future__ import annotations
@@ -72,9 +73,9 @@ def _current_weights_key(module: nn.Module) -> tuple:
     keys = _PLAN_KEYS.get()
     if keys is None:
         return _weights_key(module)
-    if id(module) not in keys:
-        keys[id(module)] = (module, _weights_key(module))  # the module is kept so that its id stays its own
-    return keys[id(module)][1]
+    if module not in keys:
+        keys[module] = _weights_key(module)
+    return keys[module]
 
 
 def _build(module: nn.Module, args: tuple[Tensor, ...]):
