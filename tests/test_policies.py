@@ -239,8 +239,11 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
     assert policy.last_plan.conditioning["value_guidance"]
 
 
-def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(pusht_state_dataset):
-    policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2)
+@pytest.mark.parametrize("lookahead", [1, 3])
+def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(lookahead, pusht_state_dataset):
+    """a_j = f(observed s_j, planned s_{j+k}); k = inverse_dynamics_lookahead (1 = the next state)."""
+    policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2,
+                                                          inverse_dynamics_lookahead=lookahead)
     policy.eval()
     observation = current_observation(batch)
     torch.manual_seed(0)
@@ -258,13 +261,37 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     history = policy._history_batch(drifted)
     states = torch.cat([history[OBS_STATE][:, -1], history["observation.environment_state"][:, -1]], dim=-1)
     planned_next = policy.units.map_blocks(
-        record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 2]), inverse=False
+        record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1 + lookahead]), inverse=False
     )
-    expected = model.inverse_dynamics(torch.stack([states, planned_next], dim=1), model.encode(history))[:, 0]
+    expected = model.inverse_dynamics.act(states, planned_next, model.encode(history))
     torch.testing.assert_close(second, expected, rtol=1e-4, atol=1e-4)
     open_loop = record.candidate_actions[:, 0, 1]
     assert not np.allclose(postprocessor(second).numpy(), open_loop, atol=1e-3)
     np.testing.assert_allclose(record.executed_actions[:, 1], postprocessor(second).numpy(), atol=1e-4)
+    # The plan's own actions: one per pair (s_t, s_t+k), so horizon - k of them.
+    assert record.candidate_actions.shape[2] == policy.config.horizon - lookahead
+
+
+def test_decision_diffusers_inverse_dynamics_learns_from_states_k_steps_apart(pusht_state_dataset):
+    """With inverse_dynamics_lookahead=k the head is trained on (s_t, s_t+k) -> a_t: changing s_t+k
+    changes its loss, changing s_t+1 (when k > 1, not the pair's) does not; n_action_steps must
+    leave k planned states after the chunk."""
+    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_lookahead=3)
+    head = policy.model.inverse_dynamics
+    states = torch.randn(2, 8, policy.config.state_dim)
+    cond = torch.randn(2, head.global_cond_dim)
+    actions = head(states, cond)
+    assert actions.shape[1] == 8 - 3
+    moved = states.clone()
+    moved[:, 1] += 1.0  # s_1 is only the pair (s_1, s_4)'s first state, never a second one
+    changed = (head(moved, cond) - actions).abs().sum(dim=-1)
+    assert (changed[:, 1] > 0).all() and (changed[:, [0, 2, 3, 4]] == 0).all()
+    loss, info = policy.forward(batch)
+    assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
+    with pytest.raises(ValueError, match=r"n_action_steps` \(6\) must be <= horizon - 3 \(5\).*inverse_dynamics_lookahead"):
+        make_config("decision_diffuser", n_action_steps=6, inverse_dynamics_lookahead=3)
+    with pytest.raises(ValueError, match="inverse_dynamics_lookahead` \\(8\\) must be in \\[1, horizon - 1 = 7\\]"):
+        make_config("decision_diffuser", n_action_steps=1, inverse_dynamics_lookahead=8)
 
 
 def test_value_guidance_scale_comes_from_the_value_labels_own_record(pusht_state_dataset):
@@ -353,10 +380,10 @@ def test_decision_diffusers_observed_state_actions_pass_the_plans_filters(pusht_
     assert record.status == ["feasible"]
     # An inverse-dynamics head that, from here on, answers far outside the data's action range.
     head = policy.planning_model.inverse_dynamics
-    original = head.forward
-    head.forward = lambda states, cond, noise=0.0: original(states, cond, noise) + 50.0
+    original = head.act
+    head.act = lambda current, ahead, cond: original(current, ahead, cond) + 50.0
     action = policy.select_action(dict(observation))
-    head.forward = original
+    head.act = original
     low, high = policy.units.stat(ACTION, "min"), policy.units.stat(ACTION, "max")
     sent = policy.units.unnormalize(ACTION, action)
     assert bool(((sent >= low - 1e-5) & (sent <= high + 1e-5)).all())

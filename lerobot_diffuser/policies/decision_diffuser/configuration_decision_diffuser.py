@@ -18,9 +18,9 @@ class DecisionDiffuserConfig(PlannerConfig):
     state inpainted at step 0), conditioned on a desired return through classifier-free
     guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
     a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
-    each control step k from the *observed* state s_k and the plan's state s_{k+1} (as Ajay et al.
-    evaluate); after `n_action_steps` (<= horizon - 1; default 2, where Diffuser's is 8) such steps
-    it replans: replanning more often cut its collisions on the validation panel (docs/RESULTS.md).
+    each control step j from the *observed* state s_j and the plan's state s_{j+1} (as Ajay et al.
+    evaluate; s_{j+k} with `inverse_dynamics_lookahead` k); after `n_action_steps` (<= horizon - k;
+    default 2, where Diffuser's is 8) such steps it replans: replanning more often cut its collisions on the validation panel (docs/RESULTS.md).
     Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 
@@ -65,6 +65,11 @@ class DecisionDiffuserConfig(PlannerConfig):
             True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
         inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
             (default 0), so the head stays sensible on a planned next state as rough as the planner's.
+        inverse_dynamics_lookahead: k in a_t = f(s_t, s_{t+k}) (default 1, the reference's next state);
+            at inference the plan's state k steps ahead of the current step. A plan's displacement over
+            k steps stands out k times more from its roughness, and with a position controller whose
+            velocity the state does not hold, one step's displacement is partly the velocity already
+            there rather than the action.
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible
@@ -77,7 +82,7 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
-    # Planned steps executed before replanning, each from the observed state (<= horizon - 1); 2 = replanning at 10 Hz at 20 Hz control, chosen on the validation panel (the reference replans every step) (default 2).
+    # Planned steps executed before replanning, each from the observed state (<= horizon - inverse_dynamics_lookahead); 2 = replanning at 10 Hz at 20 Hz control, chosen on the validation panel (the reference replans every step) (default 2).
     n_action_steps: int = 2
     # What the U-Net predicts: "sample" (the clean states; learns faster, see the docstring) or "epsilon" (the noise, as the paper) (default "sample").
     prediction_type: str = "sample"
@@ -118,6 +123,9 @@ class DecisionDiffuserConfig(PlannerConfig):
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
 
+    # Steps k between the two states the inverse dynamics reads: a_t = f(s_t, s_t+k), the plan's state k ahead at inference; 1 = the next state, as the reference; needs n_action_steps <= horizon - k (default 1).
+    inverse_dynamics_lookahead: int = 1
+
     # Train a value head on the planned states (the return-to-go of value_key, from clean data windows) that ranks the num_candidates plans, the best feasible one running; the paper ranks nothing (default false).
     train_value: bool = False
 
@@ -128,10 +136,17 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     def __post_init__(self):
         super().__post_init__()
-        if self.n_action_steps > self.horizon - 1:
+        k = self.inverse_dynamics_lookahead
+        if k < 1 or k > self.horizon - 1:
             raise ValueError(
-                f"decision_diffuser derives action t from planned states t and t+1, so `n_action_steps` "
-                f"({self.n_action_steps}) must be <= horizon - 1 ({self.horizon - 1})."
+                f"`inverse_dynamics_lookahead` ({k}) must be in [1, horizon - 1 = {self.horizon - 1}]: the inverse "
+                "dynamics reads the planned state that many steps ahead."
+            )
+        if self.n_action_steps > self.horizon - k:
+            raise ValueError(
+                f"decision_diffuser derives action t from planned states t and t+{k} (inverse_dynamics_lookahead), so "
+                f"`n_action_steps` ({self.n_action_steps}) must be <= horizon - {k} ({self.horizon - k}); lower "
+                "--policy.n_action_steps or --policy.inverse_dynamics_lookahead."
             )
         if self.inverse_dynamics_next_state_noise < 0:
             raise ValueError(f"`inverse_dynamics_next_state_noise` must be >= 0, got {self.inverse_dynamics_next_state_noise}.")

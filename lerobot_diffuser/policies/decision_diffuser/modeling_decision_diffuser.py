@@ -50,6 +50,7 @@ class DecisionDiffuserModel(nn.Module):
         self.inverse_dynamics = InverseDynamics(
             self.state_dim, config.action_feature.shape[0],
             self.encoder.output_dim if config.inverse_dynamics_observation else 0, config.inverse_dynamics_hidden_dim,
+            lookahead=config.inverse_dynamics_lookahead,
         )
         self.noise_scheduler = make_noise_scheduler(config)
         self.value_head = ValueHead.for_planner(self.state_dim, config) if config.train_value else None
@@ -101,14 +102,17 @@ class DecisionDiffuserModel(nn.Module):
             weights = weights * (~pad)[..., None]
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / weights.sum()
 
-        # Inverse dynamics on the data's own consecutive states (Ajay et al. train it on real transitions).
+        # Inverse dynamics on the data's own states, a_t from (s_t, s_{t+k}) (Ajay et al. train it on
+        # real transitions, k = 1).
+        k = config.inverse_dynamics_lookahead
         predicted_actions = self.inverse_dynamics(states, observation_cond, config.inverse_dynamics_next_state_noise)
-        action_error = F.mse_loss(predicted_actions, batch[ACTION][:, :-1], reduction="none").mean(dim=-1)
+        n_pairs = predicted_actions.shape[1]  # H - k
+        action_error = F.mse_loss(predicted_actions, batch[ACTION][:, :n_pairs], reduction="none").mean(dim=-1)
         valid = torch.ones_like(action_error)
         if config.do_mask_loss_for_padding and "action_is_pad" in batch:
-            valid = (~batch["action_is_pad"][:, :-1]).float()
-        if pad is not None:  # a pair whose next state is a padded copy is not a transition
-            valid = valid * (~pad[:, 1:]).float()
+            valid = (~batch["action_is_pad"][:, :n_pairs]).float()
+        if pad is not None:  # a pair whose later state is a padded copy is not a transition
+            valid = valid * (~pad[:, k:]).float()
         inverse_dynamics_loss = (action_error * valid).sum() / valid.sum().clamp_min(1)
         loss = diffusion_loss + config.inverse_dynamics_weight * inverse_dynamics_loss
         info = {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}
@@ -201,7 +205,8 @@ class DecisionDiffuserPolicy(PlannerPolicy):
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
-        """One action per call, from the *observed* state: a_k = f(s_k observed, s_{k+1} planned).
+        """One action per call, from the *observed* state: a_j = f(s_j observed, s_{j+k} planned), k =
+        `inverse_dynamics_lookahead` (1: the plan's next state).
 
         Ajay et al. compute every executed action from the current observation and the plan's next
         state; executing the actions inferred from planned pairs would run the chunk open loop, so a
@@ -219,10 +224,10 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         model = self.planning_model
         history = self._history_batch(batch)
         observed = planned_states(history, self.config)[:, -1]
-        pair = torch.stack([observed, self._chosen_states_normalised[:, step + 1]], dim=1)
+        ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
         # The observation embedding only where the head reads it (one encoder forward per control step).
         observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None
-        action = model.inverse_dynamics(pair, observation)[:, 0]
+        action = model.inverse_dynamics.act(observed, ahead, observation)
         action = torch.where(self._hold[:, None], planned, action)  # the hold fallback sends hold_action
         physical = self._numpy(self.units.unnormalize(ACTION, action))
         if self.config.feasibility.any_filter:
