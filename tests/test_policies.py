@@ -366,6 +366,25 @@ def test_decision_diffusers_inverse_dynamics_can_follow_the_pair_alone(pusht_sta
         make_config("decision_diffuser", inverse_dynamics_next_state_noise=-1.0)
 
 
+def test_decision_diffusers_inverse_dynamics_can_learn_at_its_own_rate(pusht_state_dataset):
+    """inverse_dynamics_lr: LeRobot's optimiser preset gets two parameter groups, the head at its rate,
+    everything else at optimizer_lr; together they are the model's parameters, each once."""
+    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_lr=1e-3)
+    optimizer = policy.config.get_optimizer_preset().build(policy.get_optim_params())
+    rest, head = optimizer.param_groups
+    assert (rest["lr"], head["lr"]) == (policy.config.optimizer_lr, 1e-3)
+    assert {id(p) for p in head["params"]} == {id(p) for p in policy.model.inverse_dynamics.parameters()}
+    grouped = [id(p) for group in optimizer.param_groups for p in group["params"]]
+    assert sorted(grouped) == sorted(id(p) for p in policy.model.parameters())
+    loss, _ = policy.forward(batch)
+    loss.backward()
+    optimizer.step()  # a real step with both groups
+    default, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset)
+    assert len(default.config.get_optimizer_preset().build(default.get_optim_params()).param_groups) == 1
+    with pytest.raises(ValueError, match="inverse_dynamics_lr"):
+        make_config("decision_diffuser", inverse_dynamics_lr=0.0)
+
+
 def test_decision_diffusers_observed_state_actions_pass_the_plans_filters(pusht_state_dataset):
     """An action recomputed from the observed state that breaks an action bound is not sent: the
     plan's own action (which passed) runs, and the record says at which step."""

@@ -65,6 +65,10 @@ class DecisionDiffuserConfig(PlannerConfig):
             True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
         inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
             (default 0), so the head stays sensible on a planned next state as rough as the planner's.
+        inverse_dynamics_lr: the head's own learning rate (default None: `optimizer_lr`, 1e-4, as the
+            U-Net). At 1e-4 under the cosine schedule the head underfits the demonstrations' actions
+            by a wide margin where the data are few (near the goal, docs/RESULTS.md), while a small
+            MLP fits them at 1e-3.
         inverse_dynamics_lookahead: k in a_t = f(s_t, s_{t+k}) (default 1, the reference's next state);
             at inference the plan's state k steps ahead of the current step. A plan's displacement over
             k steps stands out k times more from its roughness, and with a position controller whose
@@ -123,6 +127,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
 
+    # Learning rate of the inverse-dynamics head, its own parameter group (the rest of the model keeps optimizer_lr); None = optimizer_lr for every parameter (default None).
+    inverse_dynamics_lr: float | None = None
     # Steps k between the two states the inverse dynamics reads: a_t = f(s_t, s_t+k), the plan's state k ahead at inference; 1 = the next state, as the reference; needs n_action_steps <= horizon - k (default 1).
     inverse_dynamics_lookahead: int = 1
 
@@ -148,6 +154,8 @@ class DecisionDiffuserConfig(PlannerConfig):
                 f"`n_action_steps` ({self.n_action_steps}) must be <= horizon - {k} ({self.horizon - k}); lower "
                 "--policy.n_action_steps or --policy.inverse_dynamics_lookahead."
             )
+        if self.inverse_dynamics_lr is not None and not self.inverse_dynamics_lr > 0:
+            raise ValueError(f"`inverse_dynamics_lr` must be > 0 (or null for optimizer_lr), got {self.inverse_dynamics_lr}.")
         if self.inverse_dynamics_next_state_noise < 0:
             raise ValueError(f"`inverse_dynamics_next_state_noise` must be >= 0, got {self.inverse_dynamics_next_state_noise}.")
         if not 0.0 <= self.condition_dropout < 1.0:

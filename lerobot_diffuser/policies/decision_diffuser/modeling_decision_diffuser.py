@@ -203,6 +203,17 @@ class DecisionDiffuserPolicy(PlannerPolicy):
     def make_model(self, config: DecisionDiffuserConfig) -> DecisionDiffuserModel:
         return DecisionDiffuserModel(config)
 
+    def get_optim_params(self):
+        """With `inverse_dynamics_lr`, the inverse-dynamics head is its own parameter group at that
+        rate (LeRobot's optimiser presets take param groups, as ACT's backbone group does; the
+        scheduler scales every group alike)."""
+        lr = self.config.inverse_dynamics_lr
+        if lr is None:
+            return super().get_optim_params()
+        head = list(self.model.inverse_dynamics.parameters())
+        in_head = {id(p) for p in head}
+        return [{"params": [p for p in self.model.parameters() if id(p) not in in_head]}, {"params": head, "lr": lr}]
+
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
         """One action per call, from the *observed* state: a_j = f(s_j observed, s_{j+k} planned), k =
