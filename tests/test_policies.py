@@ -239,11 +239,12 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
     assert policy.last_plan.conditioning["value_guidance"]
 
 
-@pytest.mark.parametrize("lookahead", [1, 3])
-def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(lookahead, pusht_state_dataset):
-    """a_j = f(observed s_j, planned s_{j+k}); k = inverse_dynamics_lookahead (1 = the next state)."""
+@pytest.mark.parametrize(("lookahead", "gain"), [(1, None), (3, None), (1, 0.25)])
+def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(lookahead, gain, pusht_state_dataset):
+    """a_j = f(observed s_j, planned s_{j+k}); k = inverse_dynamics_lookahead (1 = the next state);
+    with state_filter_gain g the observed s_j is g x observed + (1 - g) x the plan's s_j."""
     policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2,
-                                                          inverse_dynamics_lookahead=lookahead)
+                                                          inverse_dynamics_lookahead=lookahead, state_filter_gain=gain)
     policy.eval()
     observation = current_observation(batch)
     torch.manual_seed(0)
@@ -263,6 +264,9 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     planned_next = policy.units.map_blocks(
         record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1 + lookahead]), inverse=False
     )
+    if gain is not None:
+        planned_now = policy.units.map_blocks(record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1]), inverse=False)
+        states = gain * states + (1 - gain) * planned_now
     expected = model.inverse_dynamics.act(states, planned_next, model.encode(history))
     torch.testing.assert_close(second, expected, rtol=1e-4, atol=1e-4)
     open_loop = record.candidate_actions[:, 0, 1]

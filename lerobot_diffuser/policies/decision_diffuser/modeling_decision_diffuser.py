@@ -226,7 +226,9 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         plan's own actions). The plan record's `executed_actions[:, k]` is overwritten with what
         is sent at step k. With feasibility filters on, the corrected action must pass them as the
         plan did (the chosen chunk with this step's action replaced); one that fails is not sent:
-        the plan's own action for this step runs, and `rejected_corrections` lists the step.
+        the plan's own action for this step runs, and `rejected_corrections` lists the step. With
+        `state_filter_gain` g, s_j observed is the planner's estimate, g x observed + (1 - g) x the
+        plan's s_j.
         """
         planned = super().select_action(batch, **kwargs)  # replans when due; the open-loop action
         record = self.last_plan
@@ -235,6 +237,11 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         model = self.planning_model
         history = self._history_batch(batch)
         observed = planned_states(history, self.config)[:, -1]
+        gain = self.config.state_filter_gain
+        if gain is not None and step > 0:
+            # The estimate the planner uses (see `_filtered_state`): the observation blended with the
+            # plan's own forecast of this step, so that observation noise is not fed to the head whole.
+            observed = gain * observed + (1 - gain) * self._chosen_states_normalised[:, step].to(observed.dtype)
         ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
         # The observation embedding only where the head reads it (one encoder forward per control step).
         observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None

@@ -1,0 +1,17 @@
+# Decision Diffuser on the held demonstrations with its inverse-dynamics head trained at 1e-3, its own
+# parameter group (configs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000.json; chosen on the
+# validation panel, obstacle_reach_validation_decision_diffuser_hold_id_lr.yaml), on the held-out
+# `test` panel (50 seeds), clean and under 1 cm of observation noise: the rows to set beside
+# obstacle_reach_4000_hold.yaml's Diffuser and Decision Diffuser (same panel, same data).
+#   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_id_lr.yaml --workers=2
+env:
+  type: robosuite
+  task: ObstacleReach
+  obs_type: state
+policies:
+  decision_diffuser_id_lr: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000
+seeds: test
+perturbations:
+  - none
+  - obs_noise=0.01
+output_dir: outputs/eval/obstacle_reach_4000_hold_id_lr
