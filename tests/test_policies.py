@@ -372,7 +372,7 @@ def test_decision_diffusers_inverse_dynamics_can_follow_the_pair_alone(pusht_sta
 
 def test_decision_diffusers_inverse_dynamics_can_learn_at_its_own_rate(pusht_state_dataset):
     """inverse_dynamics_lr: LeRobot's optimiser preset gets two parameter groups, the head at its rate,
-    everything else at optimizer_lr; together they are the model's parameters, each once."""
+    everything else at optimizer_lr; together they are the model's parameters, each once; null = one group."""
     policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_lr=1e-3)
     optimizer = policy.config.get_optimizer_preset().build(policy.get_optim_params())
     rest, head = optimizer.param_groups
@@ -383,8 +383,9 @@ def test_decision_diffusers_inverse_dynamics_can_learn_at_its_own_rate(pusht_sta
     loss, _ = policy.forward(batch)
     loss.backward()
     optimizer.step()  # a real step with both groups
-    default, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset)
-    assert len(default.config.get_optimizer_preset().build(default.get_optim_params()).param_groups) == 1
+    shared, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_lr=None)
+    assert len(shared.config.get_optimizer_preset().build(shared.get_optim_params()).param_groups) == 1
+    assert make_config("decision_diffuser").inverse_dynamics_lr == 1e-3  # the default since it was measured
     with pytest.raises(ValueError, match="inverse_dynamics_lr"):
         make_config("decision_diffuser", inverse_dynamics_lr=0.0)
 

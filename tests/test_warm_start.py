@@ -192,7 +192,8 @@ def test_plan_record_says_which_plans_were_warm_started(policy_type, monkeypatch
         return sample(*args, **kwargs)
 
     monkeypatch.setattr(module, "sample", spy)
-    policy = _policy(policy_type, warm_start=True, num_candidates=3)
+    # No state filter (Decision Diffuser's default has one), so that step 0 is the observation itself.
+    policy = _policy(policy_type, warm_start=True, num_candidates=3, state_filter_gain=None)
     observation = {OBS_STATE: torch.rand(2, 2) - 0.5, ENV_STATE: torch.rand(2, 4) - 0.5}
     flags, previous = [], None
     for step in range(12):  # three plans, n_action_steps = 4

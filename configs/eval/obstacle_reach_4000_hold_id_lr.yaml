@@ -1,7 +1,9 @@
 # Decision Diffuser on the held demonstrations with its inverse-dynamics head trained at 1e-3, its own
 # parameter group (configs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000.json; chosen on the
 # validation panel, obstacle_reach_validation_decision_diffuser_hold_id_lr.yaml), on the held-out
-# `test` panel (50 seeds), clean and under 1 cm of observation noise: the rows to set beside
+# `test` panel (50 seeds), clean and under 1 cm of observation noise, acting on the raw observation
+# and on the filtered estimate (--state_filter_gain=0.25, chosen on validation:
+# obstacle_reach_validation_decision_diffuser_id_lr_noise.yaml): the rows to set beside
 # obstacle_reach_4000_hold.yaml's Diffuser and Decision Diffuser (same panel, same data).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_id_lr.yaml --workers=2
 env:
@@ -9,7 +11,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_id_lr: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000
+  decision_diffuser_id_lr: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=null
+  decision_diffuser_id_lr_filter_025: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25
 seeds: test
 perturbations:
   - none

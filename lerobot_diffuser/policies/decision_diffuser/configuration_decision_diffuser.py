@@ -65,10 +65,17 @@ class DecisionDiffuserConfig(PlannerConfig):
             True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
         inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
             (default 0), so the head stays sensible on a planned next state as rough as the planner's.
-        inverse_dynamics_lr: the head's own learning rate (default None: `optimizer_lr`, 1e-4, as the
-            U-Net). At 1e-4 under the cosine schedule the head underfits the demonstrations' actions
-            by a wide margin where the data are few (near the goal, docs/RESULTS.md), while a small
-            MLP fits them at 1e-3.
+        inverse_dynamics_lr: the head's own learning rate, a parameter group of its own (default
+            1e-3; null = `optimizer_lr`, 1e-4, as the U-Net, which earlier releases used). At 1e-4
+            under the cosine schedule the head underfit the demonstrations' actions near the goal
+            (0.43 of the action range toward the target where they act with 0.73) and the closed
+            loop stopped short of the target (docs/RESULTS.md).
+
+    State estimate:
+        state_filter_gain: plan and act from g x observed + (1 - g) x the previous plan's forecast
+            of the current state (default 0.25 here, None for Diffuser). A head that follows the
+            plan turns observation noise into action noise at full gain; on the validation panel
+            under 1 cm of noise the estimate took success from 42% to 76%, clean success unchanged.
         inverse_dynamics_lookahead: k in a_t = f(s_t, s_{t+k}) (default 1, the reference's next state);
             at inference the plan's state k steps ahead of the current step. A plan's displacement over
             k steps stands out k times more from its roughness, and with a position controller whose
@@ -94,6 +101,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     clip_sample: bool = True
     # Scale of the initial and injected noise (paper: 0.5).
     sampling_temperature: float = 0.5
+    # Plan and act from a filtered state: gain x observed + (1 - gain) x the previous plan's forecast of the current state, in (0, 1]; None = the observed state as it is; 0.25 chosen on the validation panel under observation noise (default 0.25).
+    state_filter_gain: float | None = 0.25
 
     # The dataset's return label that conditions the plan (written by lerobot-diffuser-label-returns, in [0, 1]): observation.episode_return or observation.return_to_go; a condition, not an observation (default observation.episode_return).
     return_key: str = "observation.episode_return"
@@ -127,8 +136,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
 
-    # Learning rate of the inverse-dynamics head, its own parameter group (the rest of the model keeps optimizer_lr); None = optimizer_lr for every parameter (default None).
-    inverse_dynamics_lr: float | None = None
+    # Learning rate of the inverse-dynamics head, its own parameter group (the rest of the model keeps optimizer_lr); None = optimizer_lr for every parameter, as before this release (default 0.001).
+    inverse_dynamics_lr: float | None = 1e-3
     # Steps k between the two states the inverse dynamics reads: a_t = f(s_t, s_t+k), the plan's state k ahead at inference; 1 = the next state, as the reference; needs n_action_steps <= horizon - k (default 1).
     inverse_dynamics_lookahead: int = 1
 
