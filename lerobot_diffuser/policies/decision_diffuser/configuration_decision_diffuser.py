@@ -155,7 +155,8 @@ class DecisionDiffuserConfig(PlannerConfig):
         if k < 1 or k > self.horizon - 1:
             raise ValueError(
                 f"`inverse_dynamics_lookahead` ({k}) must be in [1, horizon - 1 = {self.horizon - 1}]: the inverse "
-                "dynamics reads the planned state that many steps ahead."
+                f"dynamics reads the planned state that many steps ahead; pass --policy.inverse_dynamics_lookahead "
+                f"between 1 and {self.horizon - 1} (default 1)."
             )
         if self.n_action_steps > self.horizon - k:
             raise ValueError(
@@ -164,7 +165,10 @@ class DecisionDiffuserConfig(PlannerConfig):
                 "--policy.n_action_steps or --policy.inverse_dynamics_lookahead."
             )
         if self.inverse_dynamics_lr is not None and not self.inverse_dynamics_lr > 0:
-            raise ValueError(f"`inverse_dynamics_lr` must be > 0 (or null for optimizer_lr), got {self.inverse_dynamics_lr}.")
+            raise ValueError(
+                f"`inverse_dynamics_lr` must be > 0, got {self.inverse_dynamics_lr}; pass e.g. "
+                "--policy.inverse_dynamics_lr=0.001 (the default), or null to train the head at optimizer_lr."
+            )
         if self.inverse_dynamics_next_state_noise < 0:
             raise ValueError(f"`inverse_dynamics_next_state_noise` must be >= 0, got {self.inverse_dynamics_next_state_noise}.")
         if not 0.0 <= self.condition_dropout < 1.0:
