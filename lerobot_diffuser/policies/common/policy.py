@@ -174,11 +174,15 @@ class PlannerPolicy(PreTrainedPolicy):
         predicted = self._chosen_states_normalised[:, index]
         out, start = dict(history), 0
         for key, dim in split_state_blocks(self.config):
-            current = history[key][:, -1]
-            blended = gain * current + (1 - gain) * predicted[:, start : start + dim].to(current.dtype)
+            blended = self._blend_with_forecast(history[key][:, -1], predicted[:, start : start + dim])
             out[key] = torch.cat([history[key][:, :-1], blended[:, None]], dim=1)
             start += dim
         return out
+
+    def _blend_with_forecast(self, observed: Tensor, forecast: Tensor) -> Tensor:
+        """The fixed-gain estimate gain x observed + (1 - gain) x forecast (`state_filter_gain` set)."""
+        gain = self.config.state_filter_gain
+        return gain * observed + (1 - gain) * forecast.to(observed.dtype)
 
     def _raw_history(self, batch: dict[str, Tensor]) -> dict[str, Tensor]:
         if any(len(self._queues[key]) > 0 for key in self._observation_keys):

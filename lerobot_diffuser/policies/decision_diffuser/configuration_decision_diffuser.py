@@ -20,7 +20,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
     each control step j from the *observed* state s_j and the plan's state s_{j+1} (as Ajay et al.
     evaluate; s_{j+k} with `inverse_dynamics_lookahead` k); after `n_action_steps` (<= horizon - k;
-    default 2, where Diffuser's is 8) such steps it replans: replanning more often cut its collisions on the validation panel (docs/RESULTS.md).
+    default 2, where Diffuser's is 8) such steps it replans: replanning more often cut its
+    collisions on the validation panel (docs/RESULTS.md).
     Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 
@@ -70,17 +71,17 @@ class DecisionDiffuserConfig(PlannerConfig):
             under the cosine schedule the head underfit the demonstrations' actions near the goal
             (0.43 of the action range toward the target where they act with 0.73) and the closed
             loop stopped short of the target (docs/RESULTS.md).
+        inverse_dynamics_lookahead: k in a_t = f(s_t, s_{t+k}) (default 1, the reference's next state);
+            at inference the plan's state k steps ahead of the current step. A plan's displacement over
+            k steps stands out k times more from its roughness, and with a position controller whose
+            velocity the state does not hold, one step's displacement is partly the velocity already
+            there rather than the action (measured worse on ObstacleReach: docs/RESULTS.md).
 
     State estimate:
         state_filter_gain: plan and act from g x observed + (1 - g) x the previous plan's forecast
             of the current state (default 0.25 here, None for Diffuser). A head that follows the
             plan turns observation noise into action noise at full gain; on the validation panel
             under 1 cm of noise the estimate took success from 42% to 76%, clean success unchanged.
-        inverse_dynamics_lookahead: k in a_t = f(s_t, s_{t+k}) (default 1, the reference's next state);
-            at inference the plan's state k steps ahead of the current step. A plan's displacement over
-            k steps stands out k times more from its roughness, and with a position controller whose
-            velocity the state does not hold, one step's displacement is partly the velocity already
-            there rather than the action.
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible

@@ -237,11 +237,9 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         model = self.planning_model
         history = self._history_batch(batch)
         observed = planned_states(history, self.config)[:, -1]
-        gain = self.config.state_filter_gain
-        if gain is not None and step > 0:
-            # The estimate the planner uses (see `_filtered_state`): the observation blended with the
-            # plan's own forecast of this step, so that observation noise is not fed to the head whole.
-            observed = gain * observed + (1 - gain) * self._chosen_states_normalised[:, step].to(observed.dtype)
+        if self.config.state_filter_gain is not None and step > 0:
+            # The estimate the planner uses (see `_filtered_state`), so that observation noise is not fed to the head whole.
+            observed = self._blend_with_forecast(observed, self._chosen_states_normalised[:, step])
         ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
         # The observation embedding only where the head reads it (one encoder forward per control step).
         observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None
