@@ -10,6 +10,7 @@ from lerobot.utils.constants import ACTION, OBS_STATE
 from policy_helpers import current_observation, make_config, policy_and_batch
 
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
+from lerobot_diffuser.policies.common.policy import planned_states
 from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import (
     DecisionDiffuserPolicy,
 )
@@ -265,13 +266,35 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
         record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1 + lookahead]), inverse=False
     )
     if gain is not None:
+        # The estimate replaces the observed state for the pair and for the observation embedding alike.
         planned_now = policy.units.map_blocks(record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1]), inverse=False)
         states = gain * states + (1 - gain) * planned_now
+        robot_dim = history[OBS_STATE].shape[-1]
+        history = {**history, OBS_STATE: torch.cat([history[OBS_STATE][:, :1], states[:, None, :robot_dim]], dim=1),
+                   "observation.environment_state": torch.cat([history["observation.environment_state"][:, :1],
+                                                               states[:, None, robot_dim:]], dim=1)}
     expected = model.inverse_dynamics.act(states, planned_next, model.encode(history))
     torch.testing.assert_close(second, expected, rtol=1e-4, atol=1e-4)
     open_loop = record.candidate_actions[:, 0, 1]
     assert not np.allclose(postprocessor(second).numpy(), open_loop, atol=1e-3)
     np.testing.assert_allclose(record.executed_actions[:, 1], postprocessor(second).numpy(), atol=1e-4)
+
+    # The next planning step: the plan is drawn from this observation (from the estimate with the
+    # filter), so the action sent is the new plan's own first action, f(its s_0, its s_k).
+    chunk = policy.config.n_action_steps
+    for _ in range(chunk - 2):
+        policy.select_action(dict(drifted))
+    third = policy.select_action(dict(drifted))
+    replanned = policy.last_plan
+    assert replanned is not record and replanned.executed_steps == 1
+    np.testing.assert_allclose(postprocessor(third).numpy(), replanned.candidate_actions[:, 0, 0], atol=1e-4)
+    def normalised(physical):
+        return policy.units.map_blocks(record.state_keys, torch.as_tensor(physical), inverse=False)
+
+    observed_now = planned_states(policy._history_batch(drifted), policy.config)[:, -1]
+    if gain is not None:  # from the estimate: g x observed + (1 - g) x the last plan's forecast of this step
+        observed_now = gain * observed_now + (1 - gain) * normalised(record.candidate_states[:, 0, chunk])
+    torch.testing.assert_close(normalised(replanned.candidate_states[:, 0, 0]), observed_now, rtol=1e-4, atol=1e-4)
     # The plan's own actions: one per pair (s_t, s_t+k), so horizon - k of them.
     assert record.candidate_actions.shape[2] == policy.config.horizon - lookahead
 

@@ -171,11 +171,16 @@ class PlannerPolicy(PreTrainedPolicy):
         if gain is None or record is None or record.executed_steps == 0 or bool(self._hold.any()):
             return history
         index = min(record.executed_steps, self._chosen_states_normalised.shape[1] - 1)
-        predicted = self._chosen_states_normalised[:, index]
+        return self._estimated_history(history, self._chosen_states_normalised[:, index])
+
+    def _estimated_history(self, history: dict[str, Tensor], forecast: Tensor) -> dict[str, Tensor]:
+        """`history` with its current planned state replaced by the estimate g x observed + (1 - g) x
+        `forecast` (B, S), block by block (`state_filter_gain` set)."""
+        observed = planned_states(history, self.config)[:, -1]
+        estimate = self._blend_with_forecast(observed, forecast)
         out, start = dict(history), 0
         for key, dim in split_state_blocks(self.config):
-            blended = self._blend_with_forecast(history[key][:, -1], predicted[:, start : start + dim])
-            out[key] = torch.cat([history[key][:, :-1], blended[:, None]], dim=1)
+            out[key] = torch.cat([history[key][:, :-1], estimate[:, None, start : start + dim]], dim=1)
             start += dim
         return out
 

@@ -234,12 +234,18 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         record = self.last_plan
         step = record.executed_steps - 1
         record.action_source = "inverse_dynamics_from_observed_state"
+        if step == 0:
+            # The plan was just drawn from this observation (its step 0 is the state it was inpainted
+            # with, the filtered estimate when the filter ran, and its embedding is this one's): its
+            # own first action is f(s_0, s_k), already checked by the filters.
+            return planned
         model = self.planning_model
         history = self._history_batch(batch)
+        if self.config.state_filter_gain is not None:
+            # The estimate the planner uses (see `_filtered_state`), for the state and for the observation
+            # embedding alike, so that observation noise is not fed to the head whole.
+            history = self._estimated_history(history, self._chosen_states_normalised[:, step])
         observed = planned_states(history, self.config)[:, -1]
-        if self.config.state_filter_gain is not None and step > 0:
-            # The estimate the planner uses (see `_filtered_state`), so that observation noise is not fed to the head whole.
-            observed = self._blend_with_forecast(observed, self._chosen_states_normalised[:, step])
         ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
         # The observation embedding only where the head reads it (one encoder forward per control step).
         observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None
