@@ -260,19 +260,20 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     second = policy.select_action(dict(drifted))
     assert policy.last_plan is record and record.executed_steps == 2  # no replanning within the chunk
     model = policy.planning_model
-    history = policy._history_batch(drifted)
-    states = torch.cat([history[OBS_STATE][:, -1], history["observation.environment_state"][:, -1]], dim=-1)
+    state_keys = (OBS_STATE, "observation.environment_state")
+    # The drifted observation as the policy reads it (state-guarded, in planned-state units).
+    raw_now = planned_states(policy.state_guard.apply({key: drifted[key][:, None] for key in state_keys})[0], policy.config)[:, -1]
+    history = policy._history_batch(drifted)  # what the head read: the queues, the current step last
+    states = planned_states(history, policy.config)[:, -1]
     planned_next = policy.units.map_blocks(
         record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1 + lookahead]), inverse=False
     )
-    if gain is not None:
-        # The estimate replaces the observed state for the pair and for the observation embedding alike.
+    if gain is None:
+        torch.testing.assert_close(states, raw_now)
+    else:
+        # The estimate, for the pair and the observation embedding alike, kept in the queue in place of the reading.
         planned_now = policy.units.map_blocks(record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1]), inverse=False)
-        states = gain * states + (1 - gain) * planned_now
-        robot_dim = history[OBS_STATE].shape[-1]
-        history = {**history, OBS_STATE: torch.cat([history[OBS_STATE][:, :1], states[:, None, :robot_dim]], dim=1),
-                   "observation.environment_state": torch.cat([history["observation.environment_state"][:, :1],
-                                                               states[:, None, robot_dim:]], dim=1)}
+        torch.testing.assert_close(states, gain * raw_now + (1 - gain) * planned_now, rtol=1e-4, atol=1e-4)
     expected = model.inverse_dynamics.act(states, planned_next, model.encode(history))
     torch.testing.assert_close(second, expected, rtol=1e-4, atol=1e-4)
     open_loop = record.candidate_actions[:, 0, 1]
@@ -291,7 +292,7 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     def normalised(physical):
         return policy.units.map_blocks(record.state_keys, torch.as_tensor(physical), inverse=False)
 
-    observed_now = planned_states(policy._history_batch(drifted), policy.config)[:, -1]
+    observed_now = raw_now
     if gain is not None:  # from the estimate: g x observed + (1 - g) x the last plan's forecast of this step
         observed_now = gain * observed_now + (1 - gain) * normalised(record.candidate_states[:, 0, chunk])
     torch.testing.assert_close(normalised(replanned.candidate_states[:, 0, 0]), observed_now, rtol=1e-4, atol=1e-4)

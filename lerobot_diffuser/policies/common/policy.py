@@ -173,6 +173,14 @@ class PlannerPolicy(PreTrainedPolicy):
         index = min(record.executed_steps, self._chosen_states_normalised.shape[1] - 1)
         return self._estimated_history(history, self._chosen_states_normalised[:, index])
 
+    def _remember_estimate(self, history: dict[str, Tensor]) -> None:
+        """Keep the current step's estimate in the observation queues in place of its raw reading, so
+        that the next step's history holds the estimates of the steps before it: with two frames, the
+        embedding would otherwise read the motion between a filtered frame and a raw, noisy one."""
+        for key, _ in split_state_blocks(self.config):
+            if self._queues.get(key):
+                self._queues[key][-1] = history[key][:, -1]
+
     def _estimated_history(self, history: dict[str, Tensor], forecast: Tensor) -> dict[str, Tensor]:
         """`history` with its current planned state replaced by the estimate g x observed + (1 - g) x
         `forecast` (B, S), block by block (`state_filter_gain` set)."""
@@ -240,6 +248,8 @@ class PlannerPolicy(PreTrainedPolicy):
         deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3
         model = self.planning_model
         history = self._filtered_state(self._history_batch(batch))
+        if self.config.state_filter_gain is not None:
+            self._remember_estimate(history)
         global_cond = model.encode(history)
         goal = self._goal_in_trajectory_units(history)
         t_encoded = time.perf_counter()

@@ -245,6 +245,7 @@ class DecisionDiffuserPolicy(PlannerPolicy):
             # The estimate the planner uses (see `_filtered_state`), for the state and for the observation
             # embedding alike, so that observation noise is not fed to the head whole.
             history = self._estimated_history(history, self._chosen_states_normalised[:, step])
+            self._remember_estimate(history)
         observed = planned_states(history, self.config)[:, -1]
         ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
         # The observation embedding only where the head reads it (one encoder forward per control step).
