@@ -46,9 +46,10 @@ def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
     rows = {name: split_row_source(name, source) for name, source in cfg.policies.items() if source != "builtin"}
     assert {name: location for name, (location, _) in rows.items() if trained_by(location) is None} == {}
     panel = set(parse_seed_panel(cfg.seeds))
-    # results on the held-out test panel; tuning on (part of) the validation panel, never the other way round
+    # results on the held-out test panel; tuning on (part of) the validation panel, or on more seeds
+    # above it (never below, where the test panel and the collections' seeds lie), never the other way round
     if "validation" in path.stem:
-        assert panel <= set(parse_seed_panel("validation"))
+        assert min(panel) >= min(parse_seed_panel("validation")) and panel.isdisjoint(parse_seed_panel("test"))
     else:
         assert panel == set(parse_seed_panel("test"))
 

@@ -295,7 +295,11 @@ def test_a_filtered_state_blends_the_observation_with_the_previous_plans_predict
     torch.testing.assert_close(torch.as_tensor(first.candidate_states[0, 0, 0, :2]), torch.full((2,), 0.5))
     predicted = policy._chosen_states_normalised[0, 4, :2]
     policy.select_action(dict(observation))  # the second plan
-    expected = policy.units.unnormalize(OBS_STATE, 0.25 * torch.full((2,), 0.5) + 0.75 * predicted)
+    estimate = 0.25 * torch.full((2,), 0.5) + 0.75 * predicted
+    expected = policy.units.unnormalize(OBS_STATE, estimate)
     torch.testing.assert_close(torch.as_tensor(policy.last_plan.candidate_states[0, 0, 0, :2]), expected.float())
+    # The estimate replaces the reading in the history the next steps read; the step before keeps its own.
+    torch.testing.assert_close(policy._queues[OBS_STATE][-1][0], estimate.float())
+    torch.testing.assert_close(policy._queues[OBS_STATE][-2][0], torch.full((2,), 0.5))
     with pytest.raises(ValueError, match="state_filter_gain"):
         make_config("diffuser", state_filter_gain=0.0)

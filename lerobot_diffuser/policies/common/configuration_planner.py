@@ -82,7 +82,7 @@ class PlannerConfig(DiffusionConfig):
     # Observed states are clamped to the training range widened by this fraction of it on each side before they reach the network, and the plan record says when; None = no clamp (default 0.5).
     state_clamp_margin: float | None = 0.5
 
-    # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1]; None = the observed state as it is (default None).
+    # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1], the estimate kept in the observation history in place of the reading; None = the observed state as it is (default None).
     state_filter_gain: float | None = None
 
     # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.

@@ -79,9 +79,11 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     State estimate:
         state_filter_gain: plan and act from g x observed + (1 - g) x the previous plan's forecast
-            of the current state (default 0.25 here, None for Diffuser). A head that follows the
-            plan turns observation noise into action noise at full gain; on the validation panel
-            under 1 cm of noise the estimate took success from 42% to 76%, clean success unchanged.
+            of the current state (default 0.5 here, None for Diffuser); each step's estimate also
+            replaces its raw reading in the observation history. A head that follows the plan turns
+            observation noise into action noise at full gain; on the validation panel under 1 cm of
+            noise the estimate took success from 42% to 92%, clean success unchanged
+            (docs/RESULTS.md, "The state estimate at every step").
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible
@@ -102,8 +104,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     clip_sample: bool = True
     # Scale of the initial and injected noise (paper: 0.5).
     sampling_temperature: float = 0.5
-    # Plan and act from a filtered state: gain x observed + (1 - gain) x the previous plan's forecast of the current state, in (0, 1]; None = the observed state as it is; 0.25 chosen on the validation panel under observation noise (default 0.25).
-    state_filter_gain: float | None = 0.25
+    # Plan and act from a filtered state: gain x observed + (1 - gain) x the previous plan's forecast of the current state, in (0, 1], the estimate kept in the observation history; None = the observed state as it is; 0.5 chosen on the validation panel, clean and under observation noise (default 0.5).
+    state_filter_gain: float | None = 0.5
 
     # The dataset's return label that conditions the plan (written by lerobot-diffuser-label-returns, in [0, 1]): observation.episode_return or observation.return_to_go; a condition, not an observation (default observation.episode_return).
     return_key: str = "observation.episode_return"
