@@ -303,3 +303,23 @@ def test_a_filtered_state_blends_the_observation_with_the_previous_plans_predict
     torch.testing.assert_close(policy._queues[OBS_STATE][-2][0], torch.full((2,), 0.5))
     with pytest.raises(ValueError, match="state_filter_gain"):
         make_config("diffuser", state_filter_gain=0.0)
+
+
+def test_the_scene_can_be_filtered_at_its_own_gain():
+    """state_filter_environment_gain: observation.environment_state (the scene) blends at its own
+    gain, the robot's state at state_filter_gain; it needs the filter on."""
+    policy = _policy("diffuser", state_filter_gain=0.5, state_filter_environment_gain=0.1, warm_start=False)
+    observation = {OBS_STATE: torch.full((1, 2), 0.5), ENV_STATE: torch.zeros(1, 4)}
+    for _ in range(4):
+        policy.select_action(dict(observation))
+    predicted = policy._chosen_states_normalised[0, 4]
+    policy.select_action(dict(observation))  # the second plan
+    start = policy.last_plan.candidate_states[0, 0, 0]
+    robot = policy.units.unnormalize(OBS_STATE, 0.5 * torch.full((2,), 0.5) + 0.5 * predicted[:2])
+    scene = policy.units.unnormalize(ENV_STATE, 0.1 * torch.zeros(4) + 0.9 * predicted[2:])
+    torch.testing.assert_close(torch.as_tensor(start[:2]), robot.float())
+    torch.testing.assert_close(torch.as_tensor(start[2:]), scene.float())
+    with pytest.raises(ValueError, match="state_filter_environment_gain"):
+        make_config("diffuser", state_filter_environment_gain=0.1)
+    with pytest.raises(ValueError, match="state_filter_environment_gain"):
+        make_config("diffuser", state_filter_gain=0.5, state_filter_environment_gain=1.5)

@@ -84,6 +84,8 @@ class PlannerConfig(DiffusionConfig):
 
     # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1], the estimate kept in the observation history in place of the reading; None = the observed state as it is (default None).
     state_filter_gain: float | None = None
+    # Gain of the same filter for observation.environment_state (the scene: target, object, obstacle), in (0, 1]; a scene that stands still is best averaged over more steps than the moving robot; None = state_filter_gain (default None).
+    state_filter_environment_gain: float | None = None
 
     # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.
     value_key: str = "observation.return_to_go"
@@ -147,6 +149,14 @@ class PlannerConfig(DiffusionConfig):
         if self.state_filter_gain is not None and not 0.0 < self.state_filter_gain <= 1.0:
             raise ValueError(
                 f"`state_filter_gain` must be in (0, 1] (1 = the observation alone) or null, got {self.state_filter_gain}."
+            )
+        if self.state_filter_environment_gain is not None and (
+            self.state_filter_gain is None or not 0.0 < self.state_filter_environment_gain <= 1.0
+        ):
+            raise ValueError(
+                f"`state_filter_environment_gain` must be in (0, 1] with `state_filter_gain` set, got "
+                f"{self.state_filter_environment_gain} (state_filter_gain {self.state_filter_gain}); pass "
+                "--policy.state_filter_gain too, or leave the environment's gain null."
             )
         if self.ema_start_step < 0:
             raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import torch
 from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.policies.utils import populate_queues
-from lerobot.utils.constants import ACTION
+from lerobot.utils.constants import ACTION, OBS_ENV_STATE
 from torch import Tensor, nn
 
 from lerobot_diffuser.errors import PolicyFeatureError
@@ -183,19 +183,18 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def _estimated_history(self, history: dict[str, Tensor], forecast: Tensor) -> dict[str, Tensor]:
         """`history` with its current planned state replaced by the estimate g x observed + (1 - g) x
-        `forecast` (B, S), block by block (`state_filter_gain` set)."""
-        observed = planned_states(history, self.config)[:, -1]
-        estimate = self._blend_with_forecast(observed, forecast)
+        `forecast` (B, S), block by block (`state_filter_gain` set; the environment's block at
+        `state_filter_environment_gain` when given)."""
         out, start = dict(history), 0
         for key, dim in split_state_blocks(self.config):
-            out[key] = torch.cat([history[key][:, :-1], estimate[:, None, start : start + dim]], dim=1)
+            gain = self.config.state_filter_gain
+            if key == OBS_ENV_STATE and self.config.state_filter_environment_gain is not None:
+                gain = self.config.state_filter_environment_gain
+            observed = history[key][:, -1]
+            estimate = gain * observed + (1 - gain) * forecast[:, start : start + dim].to(observed.dtype)
+            out[key] = torch.cat([history[key][:, :-1], estimate[:, None]], dim=1)
             start += dim
         return out
-
-    def _blend_with_forecast(self, observed: Tensor, forecast: Tensor) -> Tensor:
-        """The fixed-gain estimate gain x observed + (1 - gain) x forecast (`state_filter_gain` set)."""
-        gain = self.config.state_filter_gain
-        return gain * observed + (1 - gain) * forecast.to(observed.dtype)
 
     def _raw_history(self, batch: dict[str, Tensor]) -> dict[str, Tensor]:
         if any(len(self._queues[key]) > 0 for key in self._observation_keys):
