@@ -34,8 +34,9 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(PY) -m lerobot_diffuser.demo
 
+# One pytest worker per CPU core (pytest-xdist): most tests wait on one single-threaded subprocess.
 test: $(STAMP)
-	$(PY) -m pytest -q -x --durations=15 tests
+	$(PY) -m pytest -q -x -n auto --durations=15 tests
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_planning.py
