@@ -243,14 +243,14 @@ class DecisionDiffuserPolicy(PlannerPolicy):
             return planned
         model = self.planning_model
         history = self._history_batch(batch)
-        if self.config.state_filter_gain is not None:
-            # The estimate the planner uses (see `_filtered_state`), for the state and for the observation
-            # embedding alike, so that observation noise is not fed to the head whole.
+        if self.config.state_filter_gain is not None and not bool(self._hold.any()):
+            # The estimate the planner uses (see `_filtered_state`; none after a plan that did not run), for
+            # the state and for the observation embedding alike, so that observation noise is not fed to the head whole.
             history = self._estimated_history(history, self._chosen_states_normalised[:, step])
             self._remember_estimate(history)
         observed = planned_states(history, self.config)[:, -1]
         ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
-        # The observation embedding only where the head reads it (one encoder forward per control step).
+        # The observation embedding only where the head reads it (one encoder forward per step between plans).
         observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None
         action = model.inverse_dynamics.act(observed, ahead, observation)
         action = torch.where(self._hold[:, None], planned, action)  # the hold fallback sends hold_action
