@@ -289,6 +289,7 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     replanned = policy.last_plan
     assert replanned is not record and replanned.executed_steps == 1
     np.testing.assert_allclose(postprocessor(third).numpy(), replanned.candidate_actions[:, 0, 0], atol=1e-4)
+
     def normalised(physical):
         return policy.units.map_blocks(record.state_keys, torch.as_tensor(physical), inverse=False)
 

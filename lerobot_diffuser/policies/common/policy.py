@@ -161,25 +161,25 @@ class PlannerPolicy(PreTrainedPolicy):
         history, self._input_corrections = self.state_guard.apply(self._raw_history(batch))
         return history
 
-    def _filtered_state(self, history: dict[str, Tensor]) -> dict[str, Tensor]:
+    def _filtered_state(self, history: dict[str, Tensor], step: int | None = None) -> dict[str, Tensor]:
         """With `state_filter_gain`, the current planned state becomes gain x observed + (1 - gain) x
-        the previous plan's prediction of it (its state at the number of steps executed since): a
-        fixed-gain filter over one noisy reading and the model's own forecast. The first plan after
-        reset(), and a plan that did not run (hold fallback), leave the observation as it is."""
+        the last plan's prediction of it (its state `step`, by default the number of steps executed
+        since, as at a planning step): a fixed-gain filter over one noisy reading and the model's own
+        forecast. The estimate also replaces the reading in the observation queues, so that the next
+        step's history holds the estimates of the steps before it: with two frames, the embedding
+        would otherwise read the motion between a filtered frame and a raw, noisy one. The first plan
+        after reset(), and a plan that did not run (hold fallback), leave the observation as it is."""
         gain = self.config.state_filter_gain
         record = self.last_plan
         if gain is None or record is None or record.executed_steps == 0 or bool(self._hold.any()):
             return history
-        index = min(record.executed_steps, self._chosen_states_normalised.shape[1] - 1)
-        return self._estimated_history(history, self._chosen_states_normalised[:, index])
-
-    def _remember_estimate(self, history: dict[str, Tensor]) -> None:
-        """Keep the current step's estimate in the observation queues in place of its raw reading, so
-        that the next step's history holds the estimates of the steps before it: with two frames, the
-        embedding would otherwise read the motion between a filtered frame and a raw, noisy one."""
+        if step is None:
+            step = min(record.executed_steps, self._chosen_states_normalised.shape[1] - 1)
+        history = self._estimated_history(history, self._chosen_states_normalised[:, step])
         for key, _ in split_state_blocks(self.config):
             if self._queues.get(key):
                 self._queues[key][-1] = history[key][:, -1]
+        return history
 
     def _estimated_history(self, history: dict[str, Tensor], forecast: Tensor) -> dict[str, Tensor]:
         """`history` with its current planned state replaced by the estimate g x observed + (1 - g) x
@@ -247,8 +247,6 @@ class PlannerPolicy(PreTrainedPolicy):
         deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3
         model = self.planning_model
         history = self._filtered_state(self._history_batch(batch))
-        if self.config.state_filter_gain is not None:
-            self._remember_estimate(history)
         global_cond = model.encode(history)
         goal = self._goal_in_trajectory_units(history)
         t_encoded = time.perf_counter()

@@ -242,12 +242,9 @@ class DecisionDiffuserPolicy(PlannerPolicy):
             # own first action is f(s_0, s_k), already checked by the filters.
             return planned
         model = self.planning_model
-        history = self._history_batch(batch)
-        if self.config.state_filter_gain is not None and not bool(self._hold.any()):
-            # The estimate the planner uses (see `_filtered_state`; none after a plan that did not run), for
-            # the state and for the observation embedding alike, so that observation noise is not fed to the head whole.
-            history = self._estimated_history(history, self._chosen_states_normalised[:, step])
-            self._remember_estimate(history)
+        # The estimate the planner uses, for the state and for the observation embedding alike, so that
+        # observation noise is not fed to the head whole.
+        history = self._filtered_state(self._history_batch(batch), step)
         observed = planned_states(history, self.config)[:, -1]
         ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
         # The observation embedding only where the head reads it (one encoder forward per step between plans).
