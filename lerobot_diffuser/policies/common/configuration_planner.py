@@ -150,13 +150,15 @@ class PlannerConfig(DiffusionConfig):
             raise ValueError(
                 f"`state_filter_gain` must be in (0, 1] (1 = the observation alone) or null, got {self.state_filter_gain}."
             )
-        if self.state_filter_environment_gain is not None and (
-            self.state_filter_gain is None or not 0.0 < self.state_filter_environment_gain <= 1.0
-        ):
+        environment_gain = self.state_filter_environment_gain
+        if environment_gain is not None and self.state_filter_gain is None:
             raise ValueError(
-                f"`state_filter_environment_gain` must be in (0, 1] with `state_filter_gain` set, got "
-                f"{self.state_filter_environment_gain} (state_filter_gain {self.state_filter_gain}); pass "
-                "--policy.state_filter_gain too, or leave the environment's gain null."
+                f"`state_filter_environment_gain` ({environment_gain}) needs the state filter on; pass "
+                "--policy.state_filter_gain=G too (in (0, 1]), or leave the environment's gain null."
+            )
+        if environment_gain is not None and not 0.0 < environment_gain <= 1.0:
+            raise ValueError(
+                f"`state_filter_environment_gain` must be in (0, 1] (1 = the observation alone) or null, got {environment_gain}."
             )
         if self.ema_start_step < 0:
             raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")
