@@ -305,6 +305,37 @@ def test_a_filtered_state_blends_the_observation_with_the_previous_plans_predict
         make_config("diffuser", state_filter_gain=0.0)
 
 
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_a_velocity_forecast_filters_every_reading_without_the_plan(policy_type):
+    """state_filter_velocity_gain=h: an alpha-beta filter on every control step's reading, the
+    forecast last estimate + velocity (not the plan's): the plan starts from the estimate, the queues
+    hold it, and a state that moves at a constant rate is tracked without a lag that lasts."""
+    gain, velocity_gain = 0.5, 0.2
+    policy = _policy(policy_type, state_filter_gain=gain, state_filter_velocity_gain=velocity_gain, warm_start=False)
+    start, rate = torch.tensor([-0.6, 0.2]), torch.tensor([0.05, -0.02])
+    estimate, velocity, errors = None, torch.zeros(2), []
+    for t in range(13):  # plans at steps 0, 4, 8 and 12 (TINY: 4 actions per plan)
+        reading = start + t * rate
+        policy.select_action({OBS_STATE: reading[None].clone(), ENV_STATE: torch.zeros(1, 4)})
+        if estimate is None:
+            estimate = reading
+        else:
+            forecast = estimate + velocity
+            estimate = forecast + gain * (reading - forecast)
+            velocity = velocity + velocity_gain * (reading - forecast)
+        torch.testing.assert_close(policy._queues[OBS_STATE][-1][0], estimate)
+        errors.append(float((reading - estimate).norm()))
+        if t % 4 == 0:  # a planning step: the plan's current state is the estimate, not the reading
+            planned = torch.as_tensor(policy.last_plan.candidate_states[0, 0, 0, :2])
+            torch.testing.assert_close(planned, policy.units.unnormalize(OBS_STATE, estimate).float())
+    assert errors[0] == 0.0 and max(errors) > 0.01  # the reading moves ahead of a forecast at velocity zero
+    assert errors[-1] < 0.2 * max(errors)  # then the velocity is learned: the lag does not last
+    with pytest.raises(ValueError, match="needs the state filter on"):
+        make_config(policy_type, state_filter_gain=None, state_filter_velocity_gain=0.1)
+    with pytest.raises(ValueError, match="state_filter_velocity_gain"):
+        make_config(policy_type, state_filter_gain=0.5, state_filter_velocity_gain=0.0)
+
+
 def test_the_scene_can_be_filtered_at_its_own_gain():
     """state_filter_environment_gain: observation.environment_state (the scene) blends at its own
     gain, the robot's state at state_filter_gain; it needs the filter on."""

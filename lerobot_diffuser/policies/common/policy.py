@@ -130,6 +130,7 @@ class PlannerPolicy(PreTrainedPolicy):
         self._queues = {key: deque(maxlen=self.config.n_obs_steps) for key in self._observation_keys}
         self._queues[ACTION] = deque(maxlen=self.config.n_action_steps)
         self.last_plan = None
+        self._velocity_filter: dict[str, tuple[Tensor, Tensor]] | None = None  # block -> (estimate, velocity)
 
     def _warm_start_init(self, batch_size: int) -> Tensor | None:
         """The previous chosen plan advanced by the steps executed since, its last step held to fill
@@ -171,6 +172,8 @@ class PlannerPolicy(PreTrainedPolicy):
         after reset(), and a plan that did not run (hold fallback), leave the observation as it is."""
         gain = self.config.state_filter_gain
         record = self.last_plan
+        if self.config.state_filter_velocity_gain is not None:
+            return history  # the velocity forecast: select_action already put this step's estimate in the queues
         if gain is None or record is None or record.executed_steps == 0 or bool(self._hold.any()):
             return history
         if step is None:
@@ -181,15 +184,49 @@ class PlannerPolicy(PreTrainedPolicy):
                 self._queues[key][-1] = history[key][:, -1]
         return history
 
+    def _block_gain(self, key: str) -> float:
+        if key == OBS_ENV_STATE and self.config.state_filter_environment_gain is not None:
+            return self.config.state_filter_environment_gain
+        return self.config.state_filter_gain
+
+    def _track_state(self) -> None:
+        """With `state_filter_velocity_gain` h, one step of an alpha-beta filter on this step's reading,
+        once per control step (select_action): forecast = last estimate + velocity, estimate =
+        forecast + g x (observed - forecast), velocity += h x (observed - forecast); the estimate
+        replaces the reading in the observation queues, where planning and Decision Diffuser's head
+        read it. The plan's own forecast (the default) assumes the robot moved as planned; a head that
+        acts on the estimate makes that true only as far as the estimate is, and an error it leaves
+        persists from plan to plan (a lag behind a robot that moves faster than planned). The velocity
+        forecast needs no plan: the first reading after reset() is the estimate, at velocity zero.
+        Written here (a few tensor operations per block) rather than with a filtering library, which
+        would hold the state outside the policy's queues and reset()."""
+        velocity_gain = self.config.state_filter_velocity_gain
+        if self.config.state_filter_gain is None or velocity_gain is None:
+            return
+        tracked = {}
+        for key, _ in split_state_blocks(self.config):
+            if not self._queues.get(key):
+                return  # a caller of predict_action_chunk alone: no per-step readings to filter
+            observed = self._queues[key][-1]
+            if self._velocity_filter is None:
+                estimate, velocity = observed, torch.zeros_like(observed)
+            else:
+                last, velocity = self._velocity_filter[key]
+                forecast = last + velocity
+                innovation = observed - forecast
+                estimate = forecast + self._block_gain(key) * innovation
+                velocity = velocity + velocity_gain * innovation
+            self._queues[key][-1] = estimate
+            tracked[key] = (estimate, velocity)
+        self._velocity_filter = tracked
+
     def _estimated_history(self, history: dict[str, Tensor], forecast: Tensor) -> dict[str, Tensor]:
         """`history` with its current planned state replaced by the estimate g x observed + (1 - g) x
         `forecast` (B, S), block by block (`state_filter_gain` set; the environment's block at
         `state_filter_environment_gain` when given)."""
         out, start = dict(history), 0
         for key, dim in split_state_blocks(self.config):
-            gain = self.config.state_filter_gain
-            if key == OBS_ENV_STATE and self.config.state_filter_environment_gain is not None:
-                gain = self.config.state_filter_environment_gain
+            gain = self._block_gain(key)
             observed = history[key][:, -1]
             estimate = gain * observed + (1 - gain) * forecast[:, start : start + dim].to(observed.dtype)
             out[key] = torch.cat([history[key][:, :-1], estimate[:, None]], dim=1)
@@ -341,6 +378,7 @@ class PlannerPolicy(PreTrainedPolicy):
         """One action per call; replans every `n_action_steps` calls (receding horizon)."""
         batch = {key: value for key, value in batch.items() if key != ACTION}
         self._queues = populate_queues(self._queues, batch)
+        self._track_state()
         if len(self._queues[ACTION]) == 0:
             chunk = self.predict_action_chunk(batch, **kwargs)
             self._queues[ACTION].extend(chunk.transpose(0, 1))

@@ -84,6 +84,10 @@ class DecisionDiffuserConfig(PlannerConfig):
             observation noise into action noise at full gain; on the validation panel under 1 cm of
             noise the estimate took success from 42% to 92%, clean success unchanged
             (docs/RESULTS.md, "The state estimate at every step").
+        state_filter_velocity_gain: forecast from the estimate's own velocity (an alpha-beta filter)
+            instead of the previous plan (default None: the plan). Nearer the true state, but on the
+            validation panel the head then corrects the plan's roughness at full weight: worse clean
+            and under noise (docs/RESULTS.md, "A state estimate closer to the truth").
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible

@@ -229,7 +229,8 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         the plan's own action for this step runs, and `rejected_corrections` lists the step. With
         `state_filter_gain` g, s_j observed is the planner's estimate, g x observed + (1 - g) x the
         plan's s_j, for the pair and the observation embedding alike, kept in the observation
-        history in place of the reading; at a planning step the action is the new plan's own first
+        history in place of the reading (with `state_filter_velocity_gain`, the alpha-beta estimate
+        that `select_action` put there); at a planning step the action is the new plan's own first
         one (the plan was drawn from the estimate).
         """
         planned = super().select_action(batch, **kwargs)  # replans when due; the open-loop action
