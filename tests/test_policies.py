@@ -395,6 +395,49 @@ def test_decision_diffusers_inverse_dynamics_can_follow_the_pair_alone(pusht_sta
         make_config("decision_diffuser", inverse_dynamics_next_state_noise=-1.0)
 
 
+def test_decision_diffusers_inverse_dynamics_can_train_from_a_perturbed_current_state(pusht_state_dataset):
+    """inverse_dynamics_state_noise (the state's own units): the head learns to act from s_t and an
+    observation embedding whose states carry one shared draw of noise (as a state estimate's error
+    reaches both at inference); s_{t+k} stays the data's, and so does the embedding the U-Net is
+    conditioned on."""
+    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_state_noise=5.0)
+    model, config = policy.model, policy.config
+    n_obs, state_dim = config.n_obs_steps, config.state_dim
+    # Perturbing the states of an embedding is encoding the perturbed history (the states enter it as they are).
+    noise = 0.05 * torch.randn(batch[OBS_STATE].shape[0], n_obs, state_dim)
+    perturbed, start = dict(batch), 0
+    for key, feature in config.planned_state_features.items():
+        dim = feature.shape[0]
+        perturbed[key] = batch[key].clone()
+        perturbed[key][:, :n_obs] += noise[..., start : start + dim]
+        start += dim
+    torch.testing.assert_close(model.encoder.with_state_noise(model.encode(batch), noise), model.encode(perturbed))
+
+    seen = []
+    model.inverse_dynamics.mlp.register_forward_hook(lambda module, inputs, output: seen.append(inputs[0]))
+    seen_by_unet = []
+    model.unet.register_forward_hook(lambda module, args, kwargs, output: seen_by_unet.append(kwargs["global_cond"]), with_kwargs=True)
+    loss, info = policy.forward(batch)
+    assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
+    pairs = seen[-1]  # (B, H - 1, 2 S + embedding)
+    states = planned_states(batch, config)[:, n_obs - 1 :].to(pairs.dtype)
+    # s_{t+1} as in the data; s_t off by noise of about the configured std.
+    torch.testing.assert_close(pairs[..., state_dim : 2 * state_dim], states[:, 1:])
+    offset = pairs[..., :state_dim] - states[:, :-1]
+    # 5 units of the state's own (PushT: pixels) in each dim, normalised by that dim's range in the data.
+    low, high = policy.units.stat(OBS_STATE, "min"), policy.units.stat(OBS_STATE, "max")
+    ratio = offset[..., :2].flatten(0, 1) / (5.0 * 2 / (high - low))
+    assert 0.7 < ratio.std().item() < 1.3
+    # The embedding's current frame carries the same draw as the first pair's s_t.
+    embedding = pairs[:, 0, 2 * state_dim :].reshape(pairs.shape[0], n_obs, -1)
+    clean = model.encode(batch).reshape(pairs.shape[0], n_obs, -1)
+    torch.testing.assert_close(embedding[:, -1, :state_dim] - clean[:, -1, :state_dim], offset[:, 0])
+    # The U-Net's conditioning starts with the clean embedding.
+    torch.testing.assert_close(seen_by_unet[-1][:, : model.encoder.output_dim], model.encode(batch))
+    with pytest.raises(ValueError, match="inverse_dynamics_state_noise"):
+        make_config("decision_diffuser", inverse_dynamics_state_noise=-0.1)
+
+
 def test_decision_diffusers_inverse_dynamics_can_learn_at_its_own_rate(pusht_state_dataset):
     """inverse_dynamics_lr: LeRobot's optimiser preset gets two parameter groups, the head at its rate,
     everything else at optimizer_lr; together they are the model's parameters, each once; null = one group."""

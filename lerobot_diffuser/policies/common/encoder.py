@@ -39,6 +39,14 @@ class ObservationEncoder(nn.Module):
         per_step += sum(self.rgb_encoders[g.replace(".", "_")].feature_dim * len(c) for g, c in self.encoder_cameras.items())
         self.output_dim = per_step * self.n_obs_steps
 
+    def with_state_noise(self, embedding: Tensor, noise: Tensor) -> Tensor:
+        """The embedding of the same history with `noise` (B, n_obs_steps, sum of the state dims, in
+        `state_keys` order) added to its states, without encoding the cameras again: states enter
+        the embedding as they are, the first features of each frame (see `forward`)."""
+        per_frame = embedding.reshape(embedding.shape[0], self.n_obs_steps, -1)
+        dim = noise.shape[-1]
+        return torch.cat([per_frame[..., :dim] + noise, per_frame[..., dim:]], dim=-1).flatten(start_dim=1)
+
     def forward(self, batch: dict[str, Tensor]) -> Tensor:
         """batch[key]: (B, >= n_obs_steps, ...) with the history first; returns (B, output_dim)."""
         history = slice(0, self.n_obs_steps)

@@ -142,15 +142,19 @@ class InverseDynamics(nn.Module):
             nn.Linear(hidden_dim, action_dim),
         )
 
-    def forward(self, states: Tensor, global_cond: Tensor | None, next_state_noise: float = 0.0) -> Tensor:
+    def forward(
+        self, states: Tensor, global_cond: Tensor | None, next_state_noise: float = 0.0, current_states: Tensor | None = None
+    ) -> Tensor:
         """states (B, T, S) -> actions (B, T - k, A), one per pair (s_t, s_{t+k}); `next_state_noise`
         (training only) perturbs each pair's s_{t+k}, so that the head follows plans as rough as the
-        planner's, not only the data's exact transitions."""
+        planner's, not only the data's exact transitions. `current_states` (B, T, S), if given, is
+        read as each pair's s_t instead of `states` (e.g. the states with an estimate's error added)."""
         k = self.lookahead
         following = states[:, k:]
         if next_state_noise > 0:
             following = following + next_state_noise * torch.randn_like(following)
-        return self._actions(torch.cat([states[:, :-k], following], dim=-1), global_cond)
+        current = states if current_states is None else current_states
+        return self._actions(torch.cat([current[:, :-k], following], dim=-1), global_cond)
 
     def act(self, current: Tensor, ahead: Tensor, global_cond: Tensor | None) -> Tensor:
         """(B, S) state now and (B, S) the state k steps ahead -> (B, A) the action to take now."""

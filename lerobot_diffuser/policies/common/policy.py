@@ -153,7 +153,11 @@ class PlannerPolicy(PreTrainedPolicy):
 
     def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
         batch, _ = self.state_guard.apply(batch)  # as at inference (input_guard.py); in-range data is unchanged
-        return self.model.compute_loss(batch)
+        return self.model.compute_loss(batch, **self._loss_kwargs())
+
+    def _loss_kwargs(self) -> dict:
+        """Extra arguments of the model's compute_loss that need the policy (its units); none here."""
+        return {}
 
     def _history_batch(self, batch: dict[str, Tensor]) -> dict[str, Tensor]:
         """Observations as (B, n_obs_steps, ...), from the queues online or from an offline batch,

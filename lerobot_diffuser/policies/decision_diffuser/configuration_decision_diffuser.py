@@ -66,6 +66,9 @@ class DecisionDiffuserConfig(PlannerConfig):
             True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
         inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
             (default 0), so the head stays sensible on a planned next state as rough as the planner's.
+        inverse_dynamics_state_noise: Gaussian noise in the state's own units (metres for robosuite's
+            positions) on s_t and on the states of the head's observation embedding, one draw for both
+            (default 0), so it acts sensibly from a state estimate that is off by as much.
         inverse_dynamics_lr: the head's own learning rate, a parameter group of its own (default
             1e-3; null = `optimizer_lr`, 1e-4, as the U-Net, which earlier releases used). At 1e-4
             under the cosine schedule the head underfit the demonstrations' actions near the goal
@@ -142,6 +145,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_observation: bool = True
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
+    # Std, in the state's own units (metres for robosuite positions, as the obs_noise perturbation), of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none (default 0).
+    inverse_dynamics_state_noise: float = 0.0
 
     # Learning rate of the inverse-dynamics head, its own parameter group (the rest of the model keeps optimizer_lr); None = optimizer_lr for every parameter, as before this release (default 0.001).
     inverse_dynamics_lr: float | None = 1e-3
@@ -176,8 +181,9 @@ class DecisionDiffuserConfig(PlannerConfig):
                 f"`inverse_dynamics_lr` must be > 0, got {self.inverse_dynamics_lr}; pass e.g. "
                 "--policy.inverse_dynamics_lr=0.001 (the default), or null to train the head at optimizer_lr."
             )
-        if self.inverse_dynamics_next_state_noise < 0:
-            raise ValueError(f"`inverse_dynamics_next_state_noise` must be >= 0, got {self.inverse_dynamics_next_state_noise}.")
+        for name in ("inverse_dynamics_next_state_noise", "inverse_dynamics_state_noise"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"`{name}` must be >= 0 (a std; 0 = none), got {getattr(self, name)}.")
         if not 0.0 <= self.condition_dropout < 1.0:
             raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
         if self.conditions is not None:

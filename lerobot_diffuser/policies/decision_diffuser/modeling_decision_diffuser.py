@@ -5,7 +5,7 @@ state into the action that runs."""
 import numpy as np
 import torch
 import torch.nn.functional as F  # noqa: N812
-from lerobot.utils.constants import ACTION
+from lerobot.utils.constants import ACTION, OBS_STATE
 from torch import Tensor, nn
 
 from lerobot_diffuser.feasibility.filters import CandidateBatch
@@ -23,6 +23,7 @@ from lerobot_diffuser.policies.common.policy import (
     current_value,
     padded_states,
     planned_states,
+    split_state_blocks,
 )
 from lerobot_diffuser.policies.common.sampler import (
     make_noise_scheduler,
@@ -75,7 +76,10 @@ class DecisionDiffuserModel(nn.Module):
         embeddings = self.condition_embeddings
         return torch.cat([embed(value, drop[:, i]) for i, (embed, value) in enumerate(zip(embeddings, values, strict=True))], dim=-1)
 
-    def compute_loss(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+    def compute_loss(self, batch: dict[str, Tensor], state_noise_std: Tensor | None = None) -> tuple[Tensor, dict]:
+        """state_noise_std: (S,) per planned-state dimension, in normalised units, of the noise on the
+        state the inverse-dynamics head acts from (`DecisionDiffuserPolicy.forward` derives it from
+        `inverse_dynamics_state_noise`); None = none."""
         config = self.config
         n_obs = config.n_obs_steps
         observation_cond = self.encode(batch)
@@ -105,7 +109,18 @@ class DecisionDiffuserModel(nn.Module):
         # Inverse dynamics on the data's own states, a_t from (s_t, s_{t+k}) (Ajay et al. train it on
         # real transitions, k = 1).
         k = config.inverse_dynamics_lookahead
-        predicted_actions = self.inverse_dynamics(states, observation_cond, config.inverse_dynamics_next_state_noise)
+        current_states, head_cond = None, observation_cond
+        if state_noise_std is not None:
+            # At inference the head acts from a state estimate, in its pair and in its embedding alike:
+            # one draw per frame of the window, which the pair's s_t and the embedding's frames share.
+            window = planned_states(batch, config)
+            noise = state_noise_std.to(window) * torch.randn_like(window)
+            current_states = (window + noise)[:, n_obs - 1 :]
+            if self.inverse_dynamics.global_cond_dim:
+                head_cond = self.encoder.with_state_noise(observation_cond, noise[:, :n_obs])
+        predicted_actions = self.inverse_dynamics(
+            states, head_cond, config.inverse_dynamics_next_state_noise, current_states=current_states
+        )
         n_pairs = predicted_actions.shape[1]  # H - k
         action_error = F.mse_loss(predicted_actions, batch[ACTION][:, :n_pairs], reduction="none").mean(dim=-1)
         valid = torch.ones_like(action_error)
@@ -202,6 +217,26 @@ class DecisionDiffuserPolicy(PlannerPolicy):
 
     def make_model(self, config: DecisionDiffuserConfig) -> DecisionDiffuserModel:
         return DecisionDiffuserModel(config)
+
+    def _loss_kwargs(self) -> dict:
+        return {"state_noise_std": self._state_noise_std()}
+
+    def _state_noise_std(self) -> Tensor | None:
+        """`inverse_dynamics_state_noise` (the state's own units) per planned-state dimension in
+        normalised units, zero where the data has no range (the state guard fixes those at inference,
+        so no noise reaches them there); None when it is 0."""
+        noise = self.config.inverse_dynamics_state_noise
+        if noise == 0:
+            return None
+        blocks = split_state_blocks(self.config)
+        ones = torch.ones(1, self.config.state_dim, device=self.units.stat(OBS_STATE, "min").device)
+        slope = (self.units.map_blocks(blocks, ones, inverse=False) - self.units.map_blocks(blocks, 0 * ones, inverse=False))[0]
+        constant = torch.zeros_like(slope, dtype=torch.bool)
+        start = 0
+        for key, dim in blocks:
+            constant[[start + d for d in self.state_guard.constant_dims(key)]] = True
+            start += dim
+        return torch.where(constant, torch.zeros_like(slope), noise * slope.abs())
 
     def get_optim_params(self):
         """With `inverse_dynamics_lr`, the inverse-dynamics head is its own parameter group at that
