@@ -2,7 +2,8 @@
 # (std 0.01 in the state's own units, on s_t and on the states of its observation embedding;
 # configs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000.json, the held data, this
 # release's other defaults), on the `validation` panel, clean and under 1 cm of observation noise: with
-# the state filter at its default gain 0.5, and with the observation alone (gain 1). Compare with the
+# the state filter at its default gain 0.5, and with the observation alone (gain 1); then, run after
+# those, a head trained at 0.5 cm (..._hold_id_state_noise_0005_4000.json). Compare with the
 # head trained on the data's own states (obstacle_reach_validation_decision_diffuser_filtered_history_noise.yaml,
 # gain 0.5, same seeds).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_validation_decision_diffuser_hold_id_state_noise.yaml --workers=2
@@ -13,6 +14,7 @@ env:
 policies:
   dd_state_noise: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=0.5
   dd_state_noise_raw: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=1.0
+  dd_state_noise_0005: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_0005_4000 --state_filter_gain=0.5
 seeds: validation
 perturbations:
   - none
