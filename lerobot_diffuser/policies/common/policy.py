@@ -174,10 +174,10 @@ class PlannerPolicy(PreTrainedPolicy):
         step's history holds the estimates of the steps before it: with two frames, the embedding
         would otherwise read the motion between a filtered frame and a raw, noisy one. The first plan
         after reset(), and a plan that did not run (hold fallback), leave the observation as it is."""
-        gain = self.config.state_filter_gain
-        record = self.last_plan
         if self.config.state_filter_velocity_gain is not None:
             return history  # the velocity forecast: select_action already put this step's estimate in the queues
+        gain = self.config.state_filter_gain
+        record = self.last_plan
         if gain is None or record is None or record.executed_steps == 0 or bool(self._hold.any()):
             return history
         if step is None:
@@ -205,7 +205,7 @@ class PlannerPolicy(PreTrainedPolicy):
         Written here (a few tensor operations per block) rather than with a filtering library, which
         would hold the state outside the policy's queues and reset()."""
         velocity_gain = self.config.state_filter_velocity_gain
-        if self.config.state_filter_gain is None or velocity_gain is None:
+        if velocity_gain is None:  # the config refuses it without state_filter_gain
             return
         tracked = {}
         for key, _ in split_state_blocks(self.config):

@@ -78,7 +78,7 @@ class DecisionDiffuserModel(nn.Module):
 
     def compute_loss(self, batch: dict[str, Tensor], state_noise_std: Tensor | None = None) -> tuple[Tensor, dict]:
         """state_noise_std: (S,) per planned-state dimension, in normalised units, of the noise on the
-        state the inverse-dynamics head acts from (`DecisionDiffuserPolicy.forward` derives it from
+        state the inverse-dynamics head acts from (`DecisionDiffuserPolicy._state_noise_std` derives it from
         `inverse_dynamics_state_noise`); None = none."""
         config = self.config
         n_obs = config.n_obs_steps
