@@ -183,7 +183,7 @@ class DecisionDiffuserConfig(PlannerConfig):
             )
         for name in ("inverse_dynamics_next_state_noise", "inverse_dynamics_state_noise"):
             if getattr(self, name) < 0:
-                raise ValueError(f"`{name}` must be >= 0 (a std; 0 = none), got {getattr(self, name)}.")
+                raise ValueError(f"`{name}` must be >= 0 (a std), got {getattr(self, name)}; pass e.g. --policy.{name}=0.01, or 0 for none.")
         if not 0.0 <= self.condition_dropout < 1.0:
             raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
         if self.conditions is not None:
