@@ -438,6 +438,36 @@ def test_decision_diffusers_inverse_dynamics_can_train_from_a_perturbed_current_
         make_config("decision_diffuser", inverse_dynamics_state_noise=-0.1)
 
 
+def test_decision_diffusers_state_noise_can_reach_only_a_share_of_the_training_windows(pusht_state_dataset):
+    """inverse_dynamics_state_noise_fraction: each window's head input is either perturbed (every frame
+    of it, and its embedding alike) or exactly the data's, at about the configured share."""
+    policy, batch, *_ = policy_and_batch(
+        "decision_diffuser", pusht_state_dataset, batch_size=64,
+        inverse_dynamics_state_noise=5.0, inverse_dynamics_state_noise_fraction=0.5,
+    )
+    model, config = policy.model, policy.config
+    state_dim = config.state_dim
+    seen = []
+    model.inverse_dynamics.mlp.register_forward_hook(lambda module, inputs, output: seen.append(inputs[0]))
+    torch.manual_seed(0)
+    policy.forward(batch)
+    pairs = seen[-1]
+    states = planned_states(batch, config)[:, config.n_obs_steps - 1 :].to(pairs.dtype)
+    offset = (pairs[..., :state_dim] - states[:, :-1]).abs().amax(dim=-1)  # (B, H - 1)
+    embedding = pairs[:, 0, 2 * state_dim :]
+    embedding_offset = (embedding - model.encode(batch)).abs().amax(dim=-1)  # (B,)
+    noisy = offset[:, 0] > 0
+    # A window is perturbed at every pair or at none, and its embedding with it.
+    assert torch.equal(offset.gt(0).all(dim=1), noisy) and torch.equal(offset.gt(0).any(dim=1), noisy)
+    assert torch.equal(embedding_offset > 0, noisy)
+    assert 16 <= int(noisy.sum()) <= 48  # about half of 64 (binomial: outside this with p < 1e-4)
+    # The clean windows see the data's states exactly; the U-Net still trains on all of them.
+    assert offset[~noisy].max().item() == 0.0
+    for bad in (0.0, 1.5):
+        with pytest.raises(ValueError, match="inverse_dynamics_state_noise_fraction"):
+            make_config("decision_diffuser", inverse_dynamics_state_noise=0.01, inverse_dynamics_state_noise_fraction=bad)
+
+
 def test_decision_diffusers_inverse_dynamics_can_learn_at_its_own_rate(pusht_state_dataset):
     """inverse_dynamics_lr: LeRobot's optimiser preset gets two parameter groups, the head at its rate,
     everything else at optimizer_lr; together they are the model's parameters, each once; null = one group."""

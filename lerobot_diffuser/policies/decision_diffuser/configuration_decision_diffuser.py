@@ -69,6 +69,9 @@ class DecisionDiffuserConfig(PlannerConfig):
         inverse_dynamics_state_noise: Gaussian noise in the state's own units (metres for robosuite's
             positions) on s_t and on the states of the head's observation embedding, one draw for both
             (default 0), so it acts sensibly from a state estimate that is off by as much.
+        inverse_dynamics_state_noise_fraction: the share of training windows whose head input carries
+            that noise, drawn per window (default 1.0: every one); the others keep the data's states, so
+            the head also sees the exact current state a clean estimate is close to.
         inverse_dynamics_lr: the head's own learning rate, a parameter group of its own (default
             1e-3; null = `optimizer_lr`, 1e-4, as the U-Net, which earlier releases used). At 1e-4
             under the cosine schedule the head underfit the demonstrations' actions near the goal
@@ -147,6 +150,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_next_state_noise: float = 0.0
     # Std, in the state's own units (metres for robosuite positions, as the obs_noise perturbation), of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none (default 0).
     inverse_dynamics_state_noise: float = 0.0
+    # Share of training windows, drawn per window, whose inverse-dynamics input carries inverse_dynamics_state_noise; the others keep the data's states (default 1.0: every window).
+    inverse_dynamics_state_noise_fraction: float = 1.0
 
     # Learning rate of the inverse-dynamics head, its own parameter group (the rest of the model keeps optimizer_lr); None = optimizer_lr for every parameter, as before this release (default 0.001).
     inverse_dynamics_lr: float | None = 1e-3
@@ -184,6 +189,12 @@ class DecisionDiffuserConfig(PlannerConfig):
         for name in ("inverse_dynamics_next_state_noise", "inverse_dynamics_state_noise"):
             if getattr(self, name) < 0:
                 raise ValueError(f"`{name}` must be >= 0 (a std), got {getattr(self, name)}; pass e.g. --policy.{name}=0.01, or 0 for none.")
+        if not 0.0 < self.inverse_dynamics_state_noise_fraction <= 1.0:
+            raise ValueError(
+                f"`inverse_dynamics_state_noise_fraction` must be in (0, 1] (a share of training windows), got "
+                f"{self.inverse_dynamics_state_noise_fraction}; pass e.g. --policy.inverse_dynamics_state_noise_fraction=0.5, "
+                "or 1 for every window (set --policy.inverse_dynamics_state_noise=0 for none)."
+            )
         if not 0.0 <= self.condition_dropout < 1.0:
             raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
         if self.conditions is not None:

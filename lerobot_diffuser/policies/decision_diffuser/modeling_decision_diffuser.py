@@ -115,6 +115,10 @@ class DecisionDiffuserModel(nn.Module):
             # one draw per frame of the window, which the pair's s_t and the embedding's frames share.
             window = planned_states(batch, config)
             noise = state_noise_std.to(window) * torch.randn_like(window)
+            if config.inverse_dynamics_state_noise_fraction < 1:
+                # A share of windows keeps the data's states (the clean estimate's case).
+                noisy_window = torch.rand(window.shape[0], 1, 1, device=window.device) < config.inverse_dynamics_state_noise_fraction
+                noise = noise * noisy_window
             current_states = (window + noise)[:, n_obs - 1 :]
             if self.inverse_dynamics.global_cond_dim:
                 head_cond = self.encoder.with_state_noise(observation_cond, noise[:, :n_obs])
