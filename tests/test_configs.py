@@ -1,6 +1,7 @@
 """The configs/ that reproduce the README's comparisons parse into the commands' own config classes."""
 
 import json
+import re
 from pathlib import Path
 
 import draccus
@@ -17,6 +18,18 @@ def trained_by(location: str) -> str | None:
         if location == output_dir or location.startswith(output_dir + "/checkpoints/"):
             return output_dir
     return None
+
+
+def composed_by(location: str, config_text: str) -> list[str | None] | None:
+    """A row on a checkpoint composed by benchmarks/swap_inverse_dynamics.py: the config must give the
+    command that writes it; returns what makes its two inputs (each a configs/train output_dir)."""
+    command = re.search(rf"swap_inverse_dynamics\.py --planner (\S+) --head (\S+) --output {re.escape(location)}\s", config_text)
+    return None if command is None else [trained_by(command[1]), trained_by(command[2])]
+
+
+def made_by(location: str, config_text: str) -> list[str | None]:
+    composed = composed_by(location, config_text)
+    return [trained_by(location)] if composed is None else composed
 
 
 @pytest.mark.parametrize("path", sorted((CONFIGS / "train").glob("*.json")), ids=lambda p: p.stem)
@@ -44,7 +57,8 @@ def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
 
     cfg = draccus.parse(EvalConfig, str(path), args=[])
     rows = {name: split_row_source(name, source) for name, source in cfg.policies.items() if source != "builtin"}
-    assert {name: location for name, (location, _) in rows.items() if trained_by(location) is None} == {}
+    text = path.read_text()
+    assert {name: location for name, (location, _) in rows.items() if None in made_by(location, text)} == {}
     panel = set(parse_seed_panel(cfg.seeds))
     # results on the held-out test panel; tuning on (part of) the validation panel, or on more seeds
     # above it (never below, where the test panel and the collections' seeds lie), never the other way round
@@ -61,5 +75,6 @@ def test_every_trained_config_is_evaluated_somewhere():
     used = set()
     for path in (CONFIGS / "eval").glob("*.yaml"):
         cfg = draccus.parse(EvalConfig, str(path), args=[])
-        used |= {trained_by(split_row_source(n, s)[0]) for n, s in cfg.policies.items() if s != "builtin"}
+        text = path.read_text()
+        used |= {made for n, s in cfg.policies.items() if s != "builtin" for made in made_by(split_row_source(n, s)[0], text)}
     assert {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")} <= used
