@@ -4,7 +4,9 @@
 # settings of obstacle_reach_diffusion_4000.json), Diffuser (configs/train/obstacle_reach_diffuser_hold_4000.json,
 # 16 candidates ranked by its value head, warm start) and Decision Diffuser
 # (configs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000.json, this release's defaults:
-# state_filter_gain 0.5, which the checkpoint predates, hence the flag), next to the built-in baselines,
+# state_filter_gain 0.5, which the checkpoint predates, hence the flag) and its option for noisy sensors
+# (configs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000.json, the head trained from
+# current states perturbed by 1 cm), next to the built-in baselines,
 # on the held-out `test` panel (50 seeds), clean and under 1 cm of observation noise. Every setting was
 # chosen on the `validation` panel.
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_headline.yaml --workers=2
@@ -16,6 +18,7 @@ policies:
   diffusion: outputs/train/obstacle_reach_diffusion_hold_4000
   diffuser: outputs/train/obstacle_reach_diffuser_hold_4000
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5
+  decision_diffuser_noisy_sensors: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=0.5
   mpc: builtin
   expert: builtin
 seeds: test
