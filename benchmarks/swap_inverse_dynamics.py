@@ -21,40 +21,37 @@ from pathlib import Path
 
 from safetensors.torch import load_file, save_file
 
+from lerobot_diffuser.cli import exit_on_user_error
+from lerobot_diffuser.errors import UserInputError
+from lerobot_diffuser.evaluation.agents import resolve_checkpoint
+
 HEAD = ".inverse_dynamics."
 WEIGHTS = "model.safetensors"
 
 
-def pretrained_folder(path: Path) -> Path:
-    for candidate in (path, path / "pretrained_model", path / "checkpoints" / "last" / "pretrained_model"):
-        if (candidate / WEIGHTS).is_file() and (candidate / "config.json").is_file():
-            return candidate
-    raise SystemExit(f"error: {path} holds no {WEIGHTS} and config.json (nor its checkpoints/last/pretrained_model); pass a checkpoint.")
-
-
 def compose(planner: Path, head: Path, output: Path) -> dict:
-    planner, head = pretrained_folder(planner), pretrained_folder(head)
+    planner, head = resolve_checkpoint("--planner", str(planner)), resolve_checkpoint("--head", str(head))
     if output.exists():
-        raise SystemExit(f"error: --output {output} exists; name a new folder (nothing is overwritten).")
+        raise UserInputError(f"--output {output} exists; name a new folder (nothing is overwritten).")
     configs = [json.loads((folder / "config.json").read_text()) for folder in (planner, head)]
     for folder, config in zip((planner, head), configs, strict=True):
         if config.get("type") != "decision_diffuser":
-            raise SystemExit(f"error: {folder} is a {config.get('type')!r} checkpoint; both must be decision_diffuser.")
+            raise UserInputError(f"{folder} is a {config.get('type')!r} checkpoint; both must be decision_diffuser.")
         if any(feature.get("type") == "VISUAL" for feature in config.get("input_features", {}).values()):
-            raise SystemExit(f"error: {folder} reads cameras, whose encoder the head's embedding depends on; state-only checkpoints only.")
+            raise UserInputError(f"{folder} reads cameras, whose encoder the head's embedding depends on; state-only checkpoints only.")
     # Same data: the head's inputs and outputs are normalised with these statistics.
     stats = sorted(p.name for p in planner.glob("*.safetensors") if p.name != WEIGHTS)
     for name in stats:
         a, b = load_file(planner / name), load_file(head / name) if (head / name).is_file() else {}
         if a.keys() != b.keys() or any(not a[k].equal(b[k]) for k in a):
-            raise SystemExit(f"error: {name} differs between {planner} and {head}: they were not trained on the same data.")
+            raise UserInputError(f"{name} differs between {planner} and {head}: they were not trained on the same data.")
     weights, donor = load_file(planner / WEIGHTS), load_file(head / WEIGHTS)
     swapped = sorted(k for k in weights if HEAD in k)
     if not swapped or sorted(k for k in donor if HEAD in k) != swapped:
-        raise SystemExit(f"error: the inverse-dynamics weights of {planner} and {head} do not match by name.")
+        raise UserInputError(f"the inverse-dynamics weights of {planner} and {head} do not match by name.")
     for key in swapped:
         if weights[key].shape != donor[key].shape:
-            raise SystemExit(f"error: {key} is {tuple(weights[key].shape)} in {planner} and {tuple(donor[key].shape)} in {head}.")
+            raise UserInputError(f"{key} is {tuple(weights[key].shape)} in {planner} and {tuple(donor[key].shape)} in {head}.")
         weights[key] = donor[key]
     shutil.copytree(planner, output)
     save_file(weights, output / WEIGHTS, metadata={"format": "pt"})
@@ -63,6 +60,7 @@ def compose(planner: Path, head: Path, output: Path) -> dict:
     return record
 
 
+@exit_on_user_error  # a refusal: one `error:` line, exit status 2
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--planner", type=Path, required=True, help="checkpoint whose U-Net, conditions and config are kept")

@@ -28,7 +28,7 @@ def saved_checkpoint(folder: Path, dataset: Path, seed: int):
     return policy, batch
 
 
-def test_a_checkpoint_gets_another_ones_head_and_keeps_the_rest(pusht_state_dataset, tmp_path):
+def test_a_checkpoint_gets_another_ones_head_and_keeps_the_rest(pusht_state_dataset, tmp_path, capsys):
     swap = load_script()
     planner, batch = saved_checkpoint(tmp_path / "a", pusht_state_dataset, seed=1)
     head, _ = saved_checkpoint(tmp_path / "b", pusht_state_dataset, seed=2)
@@ -53,9 +53,10 @@ def test_a_checkpoint_gets_another_ones_head_and_keeps_the_rest(pusht_state_data
     assert (composed.last_plan.candidate_states == planner.last_plan.candidate_states).all()
     assert not torch.equal(ours, base_actions)
 
-    # Nothing is overwritten; different data is refused.
-    with pytest.raises(SystemExit, match="exists"):
+    # Nothing is overwritten (one line, exit status 2); different data is refused.
+    with pytest.raises(SystemExit) as exit_info:
         swap.main(["--planner", str(tmp_path / "a"), "--head", str(tmp_path / "b"), "--output", str(tmp_path / "ab")])
+    assert exit_info.value.code == 2 and "exists" in capsys.readouterr().err
     stats = next(p for p in (tmp_path / "b").glob("*normalizer*.safetensors"))
     from safetensors.torch import load_file, save_file
 
@@ -63,6 +64,7 @@ def test_a_checkpoint_gets_another_ones_head_and_keeps_the_rest(pusht_state_data
     key = next(iter(tensors))
     tensors[key] = tensors[key] + 1
     save_file(tensors, stats)
-    with pytest.raises(SystemExit, match="not trained on the same data"):
+    with pytest.raises(SystemExit):
         swap.main(["--planner", str(tmp_path / "a"), "--head", str(tmp_path / "b"), "--output", str(tmp_path / "ab2")])
+    assert "not trained on the same data" in capsys.readouterr().err
     assert not (tmp_path / "ab2").exists()
