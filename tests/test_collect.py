@@ -170,7 +170,7 @@ def test_hold_steps_record_states_inside_the_success_region(tmp_path):
         done = np.stack(h["next.done"]).ravel()
         assert done[-1] and not done[:-1].any()
     card = (tmp_path / "held/README.md").read_text()
-    assert "--hold_steps=3" in card and "goes on for 3 frames after success" in card
+    assert "--hold_steps=3" in card and "goes on for 3 frames after success, the expert holding at the target" in card
 
     # A collection made before the flag existed resumes as hold_steps=0; other values are refused.
     stored_path = tmp_path / "plain/meta/collection.json"

@@ -43,12 +43,12 @@ def _pct(x: float) -> str:
     return f"{100.0 * x:.1f}%"
 
 
-def _episode_end(env: dict, hold_steps: int) -> str:
+def _episode_end(env: dict, hold_steps: int, after_success: str) -> str:
     if not env["terminate_on_success"]:
         return "runs to the cap"
     if not hold_steps:
         return "ends on success: the last frame is the observation before the successful action"
-    return f"goes on for {hold_steps} frames after success, the expert holding at its goal"
+    return f"goes on for {hold_steps} frames after success, {after_success}"
 
 
 def describe_collection(collection: dict, episodes: list[dict]) -> str:
@@ -58,6 +58,9 @@ def describe_collection(collection: dict, episodes: list[dict]) -> str:
     collided = np.array([e["n_collisions"] > 0 for e in episodes], dtype=bool)
     collision_frames = int(sum(e["n_collisions"] for e in episodes))
     env, expert, reward = collection["env"], collection["expert"], collection["reward"]
+    hold_steps = collection.get("settings", {}).get("hold_steps", 0)
+    # Collections recorded before the record named it say only that the expert went on.
+    after_success = collection.get("after_success", "the expert acting on")
     lines = [
         f"Scripted-expert demonstrations of the robosuite task **{collection['task']}** "
         f"(Panda, robosuite {collection['versions']['robosuite']}, MuJoCo {collection['versions']['mujoco']}), "
@@ -66,7 +69,7 @@ def describe_collection(collection: dict, episodes: list[dict]) -> str:
         f"- **Task string:** \"{collection['task_description']}\"",
         f"- **Episodes:** {n_episodes}  **Frames:** {n_frames}  **fps:** {env['fps']} "
         f"(one frame per control step; episode cap {env['episode_length']} steps, "
-        f"{_episode_end(env, collection.get('settings', {}).get('hold_steps', 0))})",
+        f"{_episode_end(env, hold_steps, after_success)})",
         f"- **Seeds:** episode i resets the env with seed {collection['seed']} + i",
         f"- **Success rate:** {_pct(success.mean()) if n_episodes else 'n/a'} of episodes",
         f"- **Collision rate:** {_pct(collided.mean()) if n_episodes else 'n/a'} of episodes have "

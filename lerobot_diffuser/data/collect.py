@@ -201,6 +201,7 @@ def collection_record(cfg: CollectConfig, features: dict) -> dict:
         "expert": {"noise_std": cfg.expert.noise_std, "proportions": cfg.expert.resolved_proportions(cfg.env.task)},
         "reward": cfg.env.task_reward_weights,
         "collision_meaning": get_task(cfg.env.task).collision_meaning,
+        "after_success": make_expert(cfg.env.task, cfg.expert).after_success,
         "features": {k: {**v, "shape": list(v["shape"])} for k, v in features.items()},
         "feature_meanings": _feature_meanings(cfg.env.task),
         "command": reproduce_command(cfg),
@@ -270,7 +271,8 @@ def run_episode(
     env, expert, dataset: LeRobotDataset | None, seed: int, episode_rng: np.random.Generator, hold_steps: int = 0
 ) -> dict:
     """One expert episode; with `hold_steps`, that many more steps are taken (and recorded) after the
-    success check first holds, with the expert holding at its goal, unless the time limit comes first."""
+    success check first holds (the expert's `hold`: ObstacleReach's stays at the target, Lift's and
+    EdgeGrasp's lift on), unless the time limit comes first."""
     obs, _ = env.reset(seed=seed)
     mode = expert.reset(env.unwrapped.scene_info(), episode_rng)
     task = env.unwrapped.task_description

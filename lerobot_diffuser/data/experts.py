@@ -106,6 +106,8 @@ class ScriptedExpert:
     """Base: pick a mode at `reset`, then `act(obs)` returns a robosuite OSC action."""
 
     task: str = ""
+    # What `hold` does, in the words of a dataset card (lerobot-diffuser-collect --hold_steps).
+    after_success: str = "the expert acting on as before success"
 
     def __init__(self, config: ExpertConfig, action_dim: int = 4):
         if action_dim not in (4, 7):
@@ -149,6 +151,7 @@ class ScriptedExpert:
 
 class ObstacleReachExpert(ScriptedExpert):
     task = "ObstacleReach"
+    after_success = "the expert holding at the target"
 
     def _plan(self, scene):
         rng = self._rng
@@ -204,6 +207,7 @@ class ObstacleReachExpert(ScriptedExpert):
 
 class LiftExpert(ScriptedExpert):
     task = "Lift"
+    after_success = "the expert lifting on with the gripper closed"
     # Height of the grip site above the cube's centre when the fingers close.
     grasp_offset = 0.0
 
