@@ -7,6 +7,7 @@ unwrapped policy).
 """
 
 import os
+import shutil
 import subprocess
 
 import pytest
@@ -20,19 +21,31 @@ from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser impo
 from lerobot_diffuser.policies.diffuser.modeling_diffuser import DiffuserPolicy
 
 POLICIES = {"diffuser": DiffuserPolicy, "decision_diffuser": DecisionDiffuserPolicy}
+# What libstdc++ prints when a rank aborts in torch's teardown (a joinable thread destroyed).
+TEARDOWN_ABORT = "terminate called without an active exception"
 
 
 @pytest.mark.parametrize("policy_type", ["decision_diffuser", "diffuser"])
 def test_two_process_training_writes_a_checkpoint_that_plans_like_one_process(policy_type, pusht_state_dataset, tmp_path):
     steps = 3
-    command = [
-        str(BIN / "accelerate"), "launch", "--multi_gpu", "--num_processes=2", "--num_machines=1",
-        "--mixed_precision=no", "--dynamo_backend=no", "--main_process_port=0",
-        str(BIN / "lerobot-train"),
-        *train_args(policy_type, pusht_state_dataset, tmp_path / "train", steps, "--policy.ema_start_step=0"),
-    ]
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    result = subprocess.run(command, capture_output=True, text=True, timeout=600, env=env)
+
+    def launch(out):
+        command = [
+            str(BIN / "accelerate"), "launch", "--multi_gpu", "--num_processes=2", "--num_machines=1",
+            "--mixed_precision=no", "--dynamo_backend=no", "--main_process_port=0",
+            str(BIN / "lerobot-train"),
+            *train_args(policy_type, pusht_state_dataset, out, steps, "--policy.ema_start_step=0"),
+        ]
+        return subprocess.run(command, capture_output=True, text=True, timeout=600, env=env)
+
+    result = launch(tmp_path / "train")
+    if result.returncode != 0 and TEARDOWN_ABORT in result.stderr and "End of training" in result.stderr:
+        # torch's gloo backend can abort one rank while the interpreter exits, after LeRobot's
+        # `end_training` (seen once in a loaded fresh-clone run, not reproduced in 6 runs alone; see
+        # pytorch/pytorch#179291). One fresh try; a second failure of any kind fails the test.
+        shutil.rmtree(tmp_path / "train", ignore_errors=True)
+        result = launch(tmp_path / "train")
     assert result.returncode == 0, result.stderr[-6000:]
     assert "Effective batch size: 4 x 2 = 8" in result.stdout + result.stderr  # LeRobot saw two processes
 
