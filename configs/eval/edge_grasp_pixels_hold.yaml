@@ -1,10 +1,9 @@
 # EdgeGrasp from the camera at this release's planner defaults (issue 19: Decision Diffuser at
 # Diffuser's level, "the same rule on the pixel rows"): the checkpoints of
-# configs/train/edge_grasp_pixels_hold_{diffusion,diffuser,decision_diffuser}.json, trained on 200 camera
+# configs/train/edge_grasp_pixels_hold_{diffuser,decision_diffuser}.json, trained on 200 camera
 # demonstrations recorded for 4 more frames after success (--hold_steps=4, the expert lifting on),
 # with the camera recipe of edge_grasp_pixels.yaml (2000 steps, batch 32, one image frame, 76x76
-# random crop of agentview and robot0_eye_in_hand, proprioception; no environment state; Diffusion
-# Policy on the unlabelled copy of the same frames, for the baseline and the latency ratio). Nothing
+# random crop of agentview and robot0_eye_in_hand, proprioception; no environment state). Nothing
 # here was tuned on pixels or on this task: every row runs its policy's defaults, chosen on the
 # state-based ObstacleReach validation panel (Decision Diffuser: replanning every 2 steps, the
 # inverse dynamics' own learning rate, the filtered state estimate). The oracle rows do not depend
@@ -19,7 +18,7 @@
 #       --output_repo_id=local/edge_grasp_hold_rtg --output_root=outputs/data/edge_grasp_hold_rtg \
 #       --reward.type=composite --reward.success_bonus=1.0 --reward.time_penalty=0.01 \
 #       --reward.collision_penalty=0.5 --discount=0.99
-#   for p in diffusion decision_diffuser diffuser; do
+#   for p in decision_diffuser diffuser; do
 #       lerobot-train --config_path=configs/train/edge_grasp_pixels_hold_$p.json; done
 #   lerobot-diffuser-eval --config_path=configs/eval/edge_grasp_pixels_hold.yaml --workers=2
 env:
@@ -29,7 +28,6 @@ env:
   privileged_state: false
   camera_name: agentview,robot0_eye_in_hand
 policies:
-  diffusion: outputs/train/edge_grasp_pixels_hold_diffusion
   diffuser: outputs/train/edge_grasp_pixels_hold_diffuser
   decision_diffuser: outputs/train/edge_grasp_pixels_hold_decision_diffuser
 seeds: test
