@@ -5,7 +5,8 @@
 # end-effector path checked against a private copy of the live scene). From the cameras on EdgeGrasp
 # this cut collisions (edge_grasp_pixels_hold_validation_decision_diffuser_candidates.yaml); at the
 # default temperature (0.5) the state-based candidates lie about 0.7 mm apart and a ranking among them
-# changed nothing. Clean and under 1 cm of observation noise.
+# changed nothing. The third row counts 1 cm of clearance as contact (when no candidate keeps it, the
+# least-violating fallback runs the one with the most clearance). Clean and under 1 cm of observation noise.
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_validation_decision_diffuser_hold_candidates.yaml --workers=2
 env:
   type: robosuite
@@ -14,6 +15,7 @@ env:
 policies:
   decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5
   decision_diffuser_filters_t1: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --num_candidates=8 --sampling_temperature=1.0 --feasibility.collision=true
+  decision_diffuser_filters_t1_margin: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --num_candidates=8 --sampling_temperature=1.0 --feasibility.collision=true --feasibility.collision_margin=0.01
 seeds: validation
 perturbations:
   - none
