@@ -78,3 +78,15 @@ def test_every_trained_config_is_evaluated_somewhere():
         text = path.read_text()
         used |= {made for n, s in cfg.policies.items() if s != "builtin" for made in made_by(split_row_source(n, s)[0], text)}
     assert {json.loads(p.read_text())["output_dir"] for p in (CONFIGS / "train").glob("*.json")} <= used
+
+
+def test_policies_on_the_command_line_add_to_the_config_files_rows_as_the_help_says():
+    # A user who passes --policies beside --config_path gets the file's rows too (draccus merges the dicts;
+    # a row of the same name is replaced): --help says so, and this pins the behaviour it describes.
+    from lerobot_diffuser.evaluation.config import EvalConfig
+
+    path = CONFIGS / "eval" / "obstacle_reach_4000_hold_guidance.yaml"
+    cfg = draccus.parse(EvalConfig, str(path), args=["--policies={decision_diffuser: outputs/other, mpc: builtin}"])
+    assert cfg.policies["decision_diffuser"] == "outputs/other"
+    assert cfg.policies["mpc"] == "builtin"
+    assert set(cfg.policies) == {"decision_diffuser", "decision_diffuser_w3", "mpc"}

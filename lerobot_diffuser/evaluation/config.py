@@ -93,7 +93,7 @@ class EvalConfig:
 
     # The task: any --env.type LeRobot can make (robosuite tasks and pusht are tested); default robosuite ObstacleReach.
     env: EnvConfig = field(default_factory=RobosuiteEnvConfig)
-    # Row name -> LeRobot checkpoint folder (pretrained_model, or a lerobot-train output_dir) with optional policy flags for this row ("PATH --num_candidates=16"), or "builtin" for mpc / expert.
+    # Row name -> LeRobot checkpoint folder (pretrained_model, or a lerobot-train output_dir) with optional policy flags for this row ("PATH --num_candidates=16"), or "builtin" for mpc / expert. With --config_path these rows are added to the file's (a row of the same name replaces the file's; draccus merges the two): to run fewer rows, write a config with only those.
     policies: dict[str, str] = field(default_factory=dict)
     # Seed panel: "test" (1000000:1000050), "validation" (2000000:2000050), "A:B", or a list "[1,5,9]" (default test).
     seeds: str = "test"
