@@ -1,5 +1,6 @@
 """Run LeRobot's and our console scripts as a user would."""
 
+import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -23,6 +24,15 @@ def run_cli(command: str, *args: str, timeout: int = 600) -> subprocess.Complete
     if result.returncode != 0:
         raise AssertionError(f"{command} exited {result.returncode}\n--- stdout\n{result.stdout[-4000:]}\n--- stderr\n{result.stderr[-6000:]}")
     return result
+
+
+def load_benchmark(name: str):
+    """Import a script of benchmarks/ (not a package) by its file name, e.g. "swap_inverse_dynamics"."""
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def train_args(

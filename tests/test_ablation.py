@@ -1,23 +1,18 @@
 """benchmarks/swap_inverse_dynamics.py: one Decision Diffuser's planner with another's head."""
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
 import torch
+from cli_helpers import load_benchmark
 from policy_helpers import current_observation, policy_and_batch
 
 from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import DecisionDiffuserPolicy
 
-SCRIPT = Path(__file__).resolve().parents[1] / "benchmarks" / "swap_inverse_dynamics.py"
-
 
 def load_script():
-    spec = importlib.util.spec_from_file_location("swap_inverse_dynamics", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_benchmark("swap_inverse_dynamics")
 
 
 def saved_checkpoint(folder: Path, dataset: Path, seed: int):

@@ -1,0 +1,78 @@
+"""benchmarks/plan_target_error.py: where a row's plans end against where the target is."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from cli_helpers import load_benchmark, run_cli
+
+
+def load_script():
+    return load_benchmark("plan_target_error")
+
+
+def write_artifact(folder: Path, follows: tuple[float, float, float], seeds=range(12)) -> Path:
+    """Episodes whose plans on the approach end at mean + follows * (target - mean) per axis; the
+    plans made far from the target (and after success) end elsewhere and must not count."""
+    rng = np.random.default_rng(0)
+    mean, rows = np.array([0.09, 0.0, 0.86]), []
+    for seed in seeds:
+        target = mean + rng.uniform(-0.03, 0.03, size=3)
+        end = mean + np.asarray(follows) * (target - mean)
+        succeeds = seed % 3 != 0
+        for step, (distance, planned, success) in enumerate([(0.3, True, False), (0.05, True, False), (0.04, False, False),
+                                                             (0.02, True, succeeds), (0.01, succeeds, succeeds)]):
+            far = step == 0 or step == 4
+            rows.append({
+                "policy": "dd", "perturbation": "none", "seed": seed, "step": step,
+                "state": np.concatenate([target + [distance, 0.0, 0.0], [0.0]]),
+                "scene": json.dumps({"target_pos": target.tolist()}), "planned": planned,
+                "plan_positions": json.dumps([[0.0, 0.0, 0.0], (end + (5.0 if far else 0.0)).tolist()]) if planned else "[]",
+                "success": success,
+            })
+    folder.mkdir()
+    pd.DataFrame(rows).to_parquet(folder / "episodes.parquet")
+    return folder
+
+
+def test_the_slope_says_which_axes_the_plans_follow(tmp_path, capsys):
+    script = load_script()
+    artifact = write_artifact(tmp_path / "run", follows=(0.0, 1.0, 0.5))
+    script.main(["--artifact", str(artifact), "--json"])
+    (record,) = json.loads(capsys.readouterr().out)
+    assert record["episodes"] == 12
+    assert record["slope_x"] == pytest.approx(0.0, abs=1e-9)
+    assert record["slope_y"] == pytest.approx(1.0)
+    assert record["slope_z"] == pytest.approx(0.5)
+    assert record["mae_y_cm"] == pytest.approx(0.0, abs=1e-9) and record["mae_x_cm"] > 0.5
+    # Seeds 0, 3, 6, 9 never succeed: their ends against their targets, in centimetres.
+    assert sorted(record["failed"]) == ["0", "3", "6", "9"]
+
+
+def test_it_reads_a_real_artifact(tmp_path, capsys):
+    """The columns the script reads are the harness's: an ObstacleReach run of the built-in MPC."""
+    out = tmp_path / "mpc"
+    run_cli("lerobot-diffuser-eval", "--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state",
+            "--policies={mpc: builtin}", "--seeds=[100,101,102]", "--max_steps=60", f"--output_dir={out}")
+    script = load_script()
+    script.main(["--artifact", str(out), "--json"])
+    (record,) = json.loads(capsys.readouterr().out)
+    assert record["policy"] == "mpc" and record["episodes"] >= 1
+
+
+@pytest.mark.parametrize(("flags", "expected"), [
+    (["--artifact", "{missing}"], "has no episodes.parquet"),
+    (["--artifact", "{run}", "--perturbation", "obs_noise=0.01"], "is not in"),
+    (["--artifact", "{run}", "--radius", "0"], "must be positive"),
+    (["--artifact", "{run}", "--target_key", "goal"], "is not in the scene"),
+])
+def test_bad_inputs_are_refused_in_one_line(tmp_path, capsys, flags, expected):
+    script = load_script()
+    run = write_artifact(tmp_path / "run", follows=(1.0, 1.0, 1.0), seeds=range(3))
+    argv = [f.format(missing=tmp_path / "nothing", run=run) for f in flags]
+    with pytest.raises(SystemExit) as exit_:
+        script.main(argv)
+    assert exit_.value.code == 2
+    assert expected in capsys.readouterr().err.strip().splitlines()[-1]
