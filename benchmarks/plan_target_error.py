@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pyarrow.parquet as pq
 
 from lerobot_diffuser.cli import exit_on_user_error
 from lerobot_diffuser.errors import UserInputError
@@ -91,6 +92,9 @@ def main(argv: list[str] | None = None) -> None:
         raise UserInputError(f"--artifact {args.artifact} has no episodes.parquet; name a finished lerobot-diffuser-eval output_dir.")
     if args.radius <= 0:
         raise UserInputError(f"--radius {args.radius} must be positive (metres), e.g. 0.08.")
+    missing = sorted(set(COLUMNS) - set(pq.read_schema(trace).names))
+    if missing:
+        raise UserInputError(f"{trace} has no column {', '.join(missing)}: it is not a lerobot-diffuser-eval trace of this version; rerun the evaluation.")
     steps = pd.read_parquet(trace, columns=list(COLUMNS))
     if args.perturbation != "all":
         present = sorted(steps["perturbation"].unique())

@@ -67,11 +67,15 @@ def test_it_reads_a_real_artifact(tmp_path, capsys):
     (["--artifact", "{run}", "--perturbation", "obs_noise=0.01"], "is not in"),
     (["--artifact", "{run}", "--radius", "0"], "must be positive"),
     (["--artifact", "{run}", "--target_key", "goal"], "is not in the scene"),
+    (["--artifact", "{old}"], "has no column plan_positions"),
 ])
 def test_bad_inputs_are_refused_in_one_line(tmp_path, capsys, flags, expected):
     script = load_script()
     run = write_artifact(tmp_path / "run", follows=(1.0, 1.0, 1.0), seeds=range(3))
-    argv = [f.format(missing=tmp_path / "nothing", run=run) for f in flags]
+    old = tmp_path / "old"
+    old.mkdir()
+    pd.read_parquet(run / "episodes.parquet").drop(columns=["plan_positions"]).to_parquet(old / "episodes.parquet")
+    argv = [f.format(missing=tmp_path / "nothing", run=run, old=old) for f in flags]
     with pytest.raises(SystemExit) as exit_:
         script.main(argv)
     assert exit_.value.code == 2
