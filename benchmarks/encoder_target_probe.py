@@ -6,13 +6,16 @@ observation encoder (its averaged weights, in eval mode: the centred crop, as at
 the frames of a LeRobotDataset, and fits a ridge regression from the features to a label per axis
 on three quarters of the episodes, then scores it (R^2) on the held-out quarter (episode index
 divisible by 4). Each camera's features, all cameras, and `observation.state` alone (the baseline:
-proprioception only, which knows the target once the gripper is on it) are probed separately, on
+proprioception, which gives the target away only as far as the gripper's position does) are probed separately, on
 the held-out frames of three sets: all, the first `--first` frames of each episode (the gripper at
 its start, the target seen from afar), and the frames with the end effector (the state's first
-three values) within `--near` of the target.
+three values) within `--near` of the target. With `--reference_steps N` the first checkpoint's
+encoder architecture is also trained from scratch for N steps to regress the label from the cameras
+alone, and probed the same way: what these images at this resolution can give that encoder when it
+is asked for the label directly, against what the planner's own training drew from them.
 
     python benchmarks/encoder_target_probe.py --policy outputs/train/A [--policy ...] \\
-        --dataset outputs/data/CAMERA_DATA [--labels outputs/data/STATE_DATA]
+        --dataset outputs/data/CAMERA_DATA [--labels outputs/data/STATE_DATA] [--reference_steps 1500]
 
 The camera data of a task need not hold the target: `--labels` names a dataset of the same
 episodes that does (e.g. the state-based recording of the same seeds), checked frame by frame
@@ -129,8 +132,72 @@ def encode(checkpoint: Path, dataset, frames: np.ndarray, batch_size: int) -> di
     return out
 
 
+def normalised_frames(dataset, frames: np.ndarray, cameras: list[str], batch_size: int) -> dict[str, torch.Tensor]:
+    """The cameras' frames normalised as LeRobot's MEAN_STD does, with this dataset's own statistics
+    (the reference's cameras need not be among those the checkpoint's preprocessor has statistics for)."""
+    loader = torch.utils.data.DataLoader(torch.utils.data.Subset(dataset, frames.tolist()), batch_size=batch_size)
+    stats = {k: (torch.as_tensor(np.asarray(dataset.meta.stats[k]["mean"]), dtype=torch.float32),
+                 torch.as_tensor(np.asarray(dataset.meta.stats[k]["std"]), dtype=torch.float32)) for k in cameras}
+    batches = [{k: (raw[k] - stats[k][0]) / (stats[k][1] + 1e-8) for k in cameras} for raw in loader]
+    return {k: torch.cat([b[k] for b in batches]) for k in cameras}
+
+
+def trained_for_the_label(checkpoint: Path, dataset, frames: np.ndarray, labels: np.ndarray, train: np.ndarray,
+                          steps: int, batch_size: int, cameras: list[str] | None = None) -> np.ndarray:
+    """The reference: the checkpoint's encoder architecture (its config: crop, keypoints, norm; on
+    `cameras`, default its own), from scratch, trained with a linear head to regress the label from
+    the cameras alone (MSE on the standardised label, Adam 1e-3, the random crop of training) on the
+    training episodes' frames; returns its camera features of every frame in eval mode. What these
+    cameras at this resolution can give this encoder when it is asked for the label directly."""
+    from lerobot.configs import FeatureType, PolicyFeature
+    from lerobot.configs.policies import PreTrainedConfig
+
+    from lerobot_diffuser.policies.common.encoder import ObservationEncoder
+
+    config = PreTrainedConfig.from_pretrained(checkpoint)
+    config.device = "cpu"
+    if cameras:
+        keys = [c if c.startswith("observation.") else f"observation.images.{c}" for c in cameras]
+        missing = [k for k in keys if k not in dataset.meta.features]
+        if missing:
+            raise UserInputError(f"--reference_cameras: --dataset has no {missing}; its cameras are "
+                                 f"{[k for k, f in dataset.meta.features.items() if f['dtype'] in ('image', 'video')]}.")
+        shapes = {k: dataset.meta.features[k]["shape"] for k in keys}
+        config.input_features = {**{k: f for k, f in config.input_features.items() if f.type is not FeatureType.VISUAL},
+                                 **{k: PolicyFeature(FeatureType.VISUAL, (s[2], s[0], s[1])) for k, s in shapes.items()}}
+    torch.manual_seed(0)
+    encoder = ObservationEncoder(config)
+    state_dim = sum(f.shape[0] for f in config.planned_state_features.values())
+    cameras = list(config.image_features)
+    data = normalised_frames(dataset, frames, cameras, batch_size)
+    # The head reads the cameras' features only; the state slot of the encoder's input is a placeholder.
+    data.update({k: torch.zeros(len(frames), config.planned_state_features[k].shape[0]) for k in encoder.state_keys})
+    keys = [*encoder.state_keys, *cameras]
+    head = torch.nn.Linear(encoder.output_dim - state_dim, labels.shape[1])
+    target = torch.as_tensor((labels - labels[train].mean(0)) / labels[train].std(0), dtype=torch.float32)
+    optimizer = torch.optim.Adam([*encoder.parameters(), *head.parameters()], lr=1e-3)
+    generator = torch.Generator().manual_seed(0)
+    train_rows = torch.as_tensor(np.flatnonzero(train))
+    encoder.train()
+    for _ in range(steps):
+        rows = train_rows[torch.randint(len(train_rows), (batch_size,), generator=generator)]
+        features = encoder({k: data[k][rows].unsqueeze(1) for k in keys})[:, state_dim:]
+        loss = torch.nn.functional.mse_loss(head(features), target[rows])
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+    encoder.eval()
+    with torch.inference_mode():
+        chunks = [encoder({k: data[k][i:i + batch_size].unsqueeze(1) for k in keys})[:, state_dim:]
+                  for i in range(0, len(frames), batch_size)]
+    print(f"trained the reference encoder on {cameras} for {steps} steps (last batch loss {loss.item():.3f} on the "
+          "standardised label)", file=sys.stderr)
+    return torch.cat(chunks).numpy()
+
+
 def probe(checkpoints: list[Path], images_root: Path, labels_root: Path, label_key: str, names: list[str], every: int,
-          first: int, near: float, alpha: float, batch_size: int) -> list[dict]:
+          first: int, near: float, alpha: float, batch_size: int, reference_steps: int = 0,
+          reference_cameras: list[list[str]] | None = None) -> list[dict]:
     images = load_dataset(images_root)
     labels_data = images if labels_root == images_root else load_dataset(labels_root)
     if labels_data is not images:
@@ -150,6 +217,10 @@ def probe(checkpoints: list[Path], images_root: Path, labels_root: Path, label_k
     rows = []
     for checkpoint in checkpoints:
         features = encode(checkpoint, images, frames, batch_size)
+        for cameras in (reference_cameras or [None]) if reference_steps and checkpoint == checkpoints[0] else []:
+            name = "+".join(cameras) if cameras else "cameras"
+            features[f"{name}, trained for the label ({reference_steps} steps)"] = trained_for_the_label(
+                checkpoint, images, frames, y, ~held_out, reference_steps, batch_size, cameras)
         for part, x in features.items():
             scores = ridge_r2(x, y, ~held_out, sets, alpha)
             rows.append({"policy": str(checkpoint), "features": part, "dim": x.shape[1],
@@ -186,17 +257,22 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--near", type=float, default=0.08, help="end effector within this many metres of the target: the 'near' set (default 0.08)")
     parser.add_argument("--alpha", type=float, default=1.0, help="ridge penalty on standardised features (default 1.0)")
     parser.add_argument("--batch_size", type=int, default=64, help="frames per encoder batch (default 64)")
+    parser.add_argument("--reference_steps", type=int, default=0, help="also train the first checkpoint's encoder architecture from scratch for the label, this many steps: what the cameras can give it (default 0: not)")
+    parser.add_argument("--reference_cameras", action="append", default=None, help="comma-separated cameras of --dataset the reference reads instead of the checkpoint's; repeat for several references (default: the checkpoint's cameras)")
     parser.add_argument("--json", type=Path, default=None, help="also write the rows here (default: none)")
     args = parser.parse_args(argv)
     for name in ("every", "first", "batch_size"):
         if getattr(args, name) < 1:
             raise UserInputError(f"--{name} must be a positive integer, got {getattr(args, name)}.")
+    if args.reference_steps < 0:
+        raise UserInputError(f"--reference_steps must be 0 (none) or a positive number of steps, got {args.reference_steps}.")
     if args.near <= 0 or args.alpha < 0:
         raise UserInputError(f"--near must be positive and --alpha non-negative, got {args.near} and {args.alpha}.")
     names = [n for n in args.label_names.split(",") if n]
     checkpoints = [resolve_checkpoint("--policy", p) for p in args.policy]
     rows = probe(checkpoints, args.dataset, args.labels or args.dataset, args.label_key, names, args.every,
-                 args.first, args.near, args.alpha, args.batch_size)
+                 args.first, args.near, args.alpha, args.batch_size, args.reference_steps,
+                 [[c for c in group.split(",") if c] for group in args.reference_cameras] if args.reference_cameras else None)
     print_table(rows, names)
     if args.json:
         args.json.write_text(json.dumps(rows, indent=2) + "\n")

@@ -40,13 +40,14 @@ def test_a_real_checkpoint_and_dataset_give_one_row_per_feature_set(pusht_image_
     # The label is the agent's own position: the state part of the embedding must give it back
     # (it is the normalised state, linear in it), which checks that the parts are sliced right.
     probe.main(["--policy", str(checkpoint), "--dataset", str(pusht_image_dataset), "--label_key", "observation.state",
-                "--label_names", "x,y", "--every", "1", "--alpha", "0.001", "--json", str(out)])
+                "--label_names", "x,y", "--every", "1", "--alpha", "0.001", "--reference_steps", "2", "--json", str(out)])
     table = capsys.readouterr().out
     import json
 
     rows = {row["features"]: row for row in json.loads(out.read_text())}
-    assert set(rows) == {"image", "cameras", "state"}
+    assert set(rows) == {"image", "cameras", "state", "cameras, trained for the label (2 steps)"}
     assert rows["state"]["dim"] == 2 and rows["image"]["dim"] == rows["cameras"]["dim"] > 0
+    assert rows["cameras, trained for the label (2 steps)"]["dim"] == rows["cameras"]["dim"]
     assert min(rows["state"]["r2"]["all"]) > 0.99
     assert set(rows["state"]["r2"]) == {"all", "first"}  # two label columns: no distance to a target
     assert "| dd | image |" in table and "| dd | state | 2 |" in table
@@ -59,6 +60,9 @@ def test_refusals_are_one_line(pusht_image_dataset, pusht_state_dataset, tmp_pat
         (["--label_key", "observation.environment_state"], "has no 'observation.environment_state'"),
         (["--label_key", "observation.state", "--label_names", "x,z"], "['z'] are not among"),
         (["--label_key", "observation.state", "--every", "0"], "--every must be a positive integer"),
+        (["--label_key", "observation.state", "--reference_steps", "-1"], "--reference_steps must be 0"),
+        (["--label_key", "observation.state", "--label_names", "x,y", "--reference_steps", "1", "--reference_cameras", "sideview"],
+         "--dataset has no ['observation.images.sideview']"),
         (["--label_key", "observation.state", "--labels", str(tmp_path)], "is not a LeRobotDataset"),
     ]
     for extra, expected in cases:
