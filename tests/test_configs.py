@@ -61,9 +61,13 @@ def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
     assert {name: location for name, (location, _) in rows.items() if None in made_by(location, text)} == {}
     panel = set(parse_seed_panel(cfg.seeds))
     # results on the held-out test panel; tuning on (part of) the validation panel, or on more seeds
-    # above it (never below, where the test panel and the collections' seeds lie), never the other way round
+    # above it (never below, where the test panel and the collections' seeds lie), never the other way round;
+    # "training_seeds" configs are diagnostics on the collections' seeds, below both panels
     if "validation" in path.stem:
         assert min(panel) >= min(parse_seed_panel("validation")) and panel.isdisjoint(parse_seed_panel("test"))
+    elif "training_seeds" in path.stem:
+        # a diagnostic on the collections' own seeds (below both panels): what the planner does on its training data
+        assert max(panel) < min(parse_seed_panel("test")) and max(panel) < min(parse_seed_panel("validation"))
     else:
         assert panel == set(parse_seed_panel("test"))
 
