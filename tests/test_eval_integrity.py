@@ -148,6 +148,17 @@ def test_evaluating_on_a_training_seed_is_refused_even_after_the_collection_move
         moved.rename(labelled_checkpoint / "raw")
 
 
+def test_a_diagnostic_on_training_seeds_runs_only_when_asked_and_says_so(labelled_checkpoint, tmp_path):
+    checkpoint, out = labelled_checkpoint / "train", tmp_path / "diagnostic"
+    result = run_cli("lerobot-diffuser-eval", *ENV, f"--policies={{diffuser: {checkpoint}}}", "--seeds=[1, 9]",
+                     "--max_steps=3", "--allow_training_seeds=true", f"--output_dir={out}")
+    said = "1 panel seeds (1) were used to collect the training data of diffuser"
+    assert f"warning: {said}" in result.stderr and "not a held-out result" in result.stderr, result.stderr[-2000:]
+    report = (out / "report.md").read_text()
+    assert f"- note: {said}" in report and "--allow_training_seeds=true" in report
+    assert sorted(json.loads((out / "seeds.json").read_text())["seeds"]) == [1, 9]
+
+
 def test_unknown_training_seeds_are_said_on_the_terminal(pusht_state_dataset, tmp_path):
     """A dataset not collected by us (here PushT's scripted episodes): the check cannot be made, and the user is told."""
     run_cli("lerobot-train", *train_args("decision_diffuser", pusht_state_dataset, tmp_path / "train", 2))

@@ -18,6 +18,7 @@ env:
 policies:
   dd_conditions_sideview_composed: outputs/train/obstacle_reach_pixels_hold_decision_diffuser_conditions_sideview --condition_weights=[2.0,2.0]
 seeds: "0:50"
+allow_training_seeds: true
 max_steps: 150
 perturbations:
   - none

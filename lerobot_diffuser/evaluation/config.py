@@ -97,6 +97,8 @@ class EvalConfig:
     policies: dict[str, str] = field(default_factory=dict)
     # Seed panel: "test" (1000000:1000050), "validation" (2000000:2000050), "A:B", or a list "[1,5,9]" (default test).
     seeds: str = "test"
+    # Run even where panel seeds were used to collect a checkpoint's training data (a diagnostic: how a planner does on its own demonstrations); the report says which rows and seeds, and such an artifact is no held-out result (default false).
+    allow_training_seeds: bool = False
     # Perturbations, each applied to every policy: none, obs_noise=S, action_delay=K, n_action_steps=K, horizon=H,
     # denoising_steps=N, obstacle_shift=M, obstacle_scale=F, platform_raise=M, distractor (default [none]).
     perturbations: list[str] = field(default_factory=lambda: ["none"])

@@ -121,7 +121,7 @@ class Harness:
             path = resolve_checkpoint(name, location)
             check_checkpoint_files(name, path)
             root = training_dataset_root(path)
-            note = check_disjoint(self.panel, name, root)
+            note = check_disjoint(self.panel, name, root, cfg.allow_training_seeds)
             if note:  # said where the user looks, not only in report.md
                 self.notes.append(note)
                 print(f"warning: {note}", file=sys.stderr, flush=True)

@@ -84,9 +84,10 @@ def raw_seed_spec(argv: list[str], config_path: str | None) -> str | None:
     return None
 
 
-def check_disjoint(panel: list[int], name: str, dataset_root: Path | None) -> str | None:
+def check_disjoint(panel: list[int], name: str, dataset_root: Path | None, allow_training_seeds: bool = False) -> str | None:
     """Refuse a panel that shares seeds with the collection a policy was trained on (followed
-    through labelled copies, `data/provenance.py`).
+    through labelled copies, `data/provenance.py`); with `allow_training_seeds` (a diagnostic on the
+    training data) say so in a note instead.
 
     Returns a note when the training seeds could not be established (the check could not be made)."""
     from lerobot_diffuser.data.provenance import training_seeds
@@ -99,8 +100,10 @@ def check_disjoint(panel: list[int], name: str, dataset_root: Path | None) -> st
     overlap = sorted(seeds.intersection(panel))
     if overlap:
         shown = ", ".join(map(str, overlap[:5])) + (", ..." if len(overlap) > 5 else "")
-        raise EvaluationError(
-            f"--seeds: {len(overlap)} panel seeds ({shown}) were used to collect the training data of "
-            f"{name} ({dataset_root}, seeds from {found_in}); evaluate on held-out seeds, e.g. --seeds=test."
-        )
+        used = (f"{len(overlap)} panel seeds ({shown}) were used to collect the training data of "
+                f"{name} ({dataset_root}, seeds from {found_in})")
+        if allow_training_seeds:
+            return f"{used}: --allow_training_seeds=true, a diagnostic on the training data, not a held-out result"
+        raise EvaluationError(f"--seeds: {used}; evaluate on held-out seeds, e.g. --seeds=test "
+                              "(or --allow_training_seeds=true for a diagnostic on the training data).")
     return None
