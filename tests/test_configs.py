@@ -62,8 +62,7 @@ def test_eval_configs_parse_and_their_rows_are_trained_by_a_config(path):
     panel = set(parse_seed_panel(cfg.seeds))
     # results on the held-out test panel; tuning on (part of) the validation panel, or on more seeds
     # above it (never below, where the test panel and the collections' seeds lie), never the other way round;
-    # "training_seeds" configs are diagnostics on the collections' seeds, below both panels
-    # only a training-seeds diagnostic may run on a checkpoint's own collection seeds
+    # only a "training_seeds" diagnostic runs on the collections' seeds (below both panels), and says so
     assert cfg.allow_training_seeds == ("training_seeds" in path.stem)
     if "validation" in path.stem:
         assert min(panel) >= min(parse_seed_panel("validation")) and panel.isdisjoint(parse_seed_panel("test"))

@@ -134,7 +134,8 @@ def test_evaluating_on_a_training_seed_is_refused_even_after_the_collection_move
     checkpoint = labelled_checkpoint / "train"
     result, lines = run("lerobot-diffuser-eval", *ENV, f"--policies={{diffuser: {checkpoint}}}", "--seeds=[1, 9]",
                         f"--output_dir={tmp_path / 'refused'}")
-    assert_one_line_error(result, lines, "1 panel seeds (1) were used to collect the training data of diffuser")
+    assert_one_line_error(result, lines, "1 panel seeds (1) were used to collect the training data of diffuser",
+                          "--allow_training_seeds=true")
     assert not (tmp_path / "refused").exists()
 
     # The labelled copy carries the seeds itself: moving the raw collection away changes nothing.
