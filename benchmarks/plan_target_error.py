@@ -10,6 +10,12 @@ the success radius left to make up the difference.
 
     python benchmarks/plan_target_error.py --artifact outputs/eval/NAME [--perturbation none]
 
+A second table asks whether the executed steps follow those plans: for each plan on the approach, the
+robot's displacement over the steps executed before the next plan against the displacement the plan
+put there, fitted per axis through the origin (a gain of 1: the actions realise the plan's motion
+along that axis; 0: they move along it regardless of the plan), with the distance between where the
+chunk ended and where the plan said it would (centimetres).
+
 It reads `episodes.parquet` (columns: lerobot_diffuser/evaluation/trace.py) and the scene's
 `--target_key` (ObstacleReach's and EdgeGrasp's `target_pos`); it writes nothing.
 """
@@ -51,6 +57,54 @@ def approach_ends(steps: pd.DataFrame, target_key: str, radius: float) -> pd.Dat
     return pd.DataFrame(rows)
 
 
+def approach_chunks(steps: pd.DataFrame, target_key: str, radius: float) -> pd.DataFrame:
+    """One row per plan on the approach: its planned and the executed displacement until the next plan.
+
+    The executed chunk ends at the next plan, or at the episode's last recorded state (the state after
+    the last action is not in the trace); a plan whose chunk has no step after it does not count.
+    """
+    rows = []
+    for (policy, perturbation, seed), episode in steps.sort_values("step").groupby(["policy", "perturbation", "seed"]):
+        target = np.asarray(json.loads(episode["scene"].iloc[0])[target_key], dtype=float)
+        positions = np.stack([np.asarray(s[:3], dtype=float) for s in episode["state"]])
+        planned, success = episode["planned"].to_numpy(), episode["success"].to_numpy()
+        plans = np.flatnonzero(planned)
+        succeeded = bool(success.any())
+        for start, next_plan in zip(plans, [*plans[1:], len(episode) - 1], strict=True):
+            if success[start]:
+                break
+            plan = episode["plan_positions"].iloc[start]
+            if not (isinstance(plan, str) and plan) or np.linalg.norm(positions[start] - target) >= radius:
+                continue
+            plan = np.asarray(json.loads(plan), dtype=float)
+            k = min(int(next_plan - start), len(plan) - 1)
+            if k < 1:
+                continue
+            rows.append({"policy": policy, "perturbation": perturbation, "seed": int(seed), "success": succeeded, "steps": k,
+                         "planned": plan[k] - plan[0], "executed": positions[start + k] - positions[start],
+                         "miss": float(np.linalg.norm(positions[start + k] - plan[k]))})
+    return pd.DataFrame(rows)
+
+
+def summarise_following(chunks: pd.DataFrame) -> list[dict]:
+    """Per policy row: the gain of the executed displacement on the planned one per axis, and the chunk's miss."""
+    out = []
+    for (policy, perturbation), group in chunks.groupby(["policy", "perturbation"]):
+        planned, executed = np.stack(group["planned"].to_list()), np.stack(group["executed"].to_list())
+        record = {"policy": policy, "perturbation": perturbation, "plans": len(group), "steps_per_plan": float(group["steps"].mean())}
+        for axis, name in enumerate(AXES):
+            energy = float(planned[:, axis] @ planned[:, axis])
+            record[f"gain_{name}"] = float(planned[:, axis] @ executed[:, axis]) / energy if energy > 0 else float("nan")
+        steps = group["steps"].to_numpy()
+        record["planned_step_cm"] = float(100 * np.mean(np.linalg.norm(planned, axis=1) / steps))
+        record["executed_step_cm"] = float(100 * np.mean(np.linalg.norm(executed, axis=1) / steps))
+        record["miss_cm"] = float(100 * group["miss"].mean())
+        failed = group[~group["success"]]
+        record["miss_cm_failed"] = float(100 * failed["miss"].mean()) if len(failed) else float("nan")
+        out.append(record)
+    return out
+
+
 def summarise(ends: pd.DataFrame) -> list[dict]:
     """Per policy row: the slope of the plan's end on the target and the mean absolute error, per axis."""
     out = []
@@ -75,6 +129,17 @@ def markdown(records: list[dict]) -> str:
         errors = " / ".join(f"{r[f'mae_{a}_cm']:.1f}" for a in AXES)
         failed = ", ".join(f"{seed}: {tuple(v)}" for seed, v in r["failed"].items()) or "none"
         lines.append(f"| {r['policy']} | `{r['perturbation']}` | {r['episodes']} | {slopes} | {errors} | {failed} |")
+    return "\n".join(lines)
+
+
+def markdown_following(records: list[dict]) -> str:
+    head = ("| row | perturbation | plans on the approach | steps per plan | gain x / y / z | planned / executed step (cm) "
+            "| miss at the chunk's end (cm): all / failed episodes |")
+    lines = [head, "|" + "---|" * 7]
+    for r in records:
+        gains = " / ".join(f"{r[f'gain_{a}']:.2f}" for a in AXES)
+        lines.append(f"| {r['policy']} | `{r['perturbation']}` | {r['plans']} | {r['steps_per_plan']:.1f} | {gains} "
+                     f"| {r['planned_step_cm']:.2f} / {r['executed_step_cm']:.2f} | {r['miss_cm']:.1f} / {r['miss_cm_failed']:.1f} |")
     return "\n".join(lines)
 
 
@@ -105,7 +170,11 @@ def main(argv: list[str] | None = None) -> None:
     if ends.empty:
         raise UserInputError(f"no plan in {args.artifact} was made within --radius {args.radius} m of the target; try a larger radius.")
     records = summarise(ends)
-    print(json.dumps(records, indent=2) if args.json else markdown(records))
+    following = summarise_following(approach_chunks(steps, args.target_key, args.radius))
+    if args.json:
+        print(json.dumps({"plan_ends": records, "following": following}, indent=2))
+    else:
+        print(markdown(records) + "\n\n" + markdown_following(following))
     print(f"read {trace}: {len(ends)} episodes with plans on the approach", file=sys.stderr)
 
 

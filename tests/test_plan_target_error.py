@@ -41,7 +41,7 @@ def test_the_slope_says_which_axes_the_plans_follow(tmp_path, capsys):
     script = load_script()
     artifact = write_artifact(tmp_path / "run", follows=(0.0, 1.0, 0.5))
     script.main(["--artifact", str(artifact), "--json"])
-    (record,) = json.loads(capsys.readouterr().out)
+    (record,) = json.loads(capsys.readouterr().out)["plan_ends"]
     assert record["episodes"] == 12
     assert record["slope_x"] == pytest.approx(0.0, abs=1e-9)
     assert record["slope_y"] == pytest.approx(1.0)
@@ -58,8 +58,11 @@ def test_it_reads_a_real_artifact(tmp_path, capsys):
             "--policies={mpc: builtin}", "--seeds=[100,101,102]", "--max_steps=60", f"--output_dir={out}")
     script = load_script()
     script.main(["--artifact", str(out), "--json"])
-    (record,) = json.loads(capsys.readouterr().out)
+    report = json.loads(capsys.readouterr().out)
+    (record,) = report["plan_ends"]
     assert record["policy"] == "mpc" and record["episodes"] >= 1
+    (following,) = report["following"]
+    assert following["policy"] == "mpc" and following["plans"] >= 1
 
 
 @pytest.mark.parametrize(("flags", "expected"), [
@@ -80,3 +83,46 @@ def test_bad_inputs_are_refused_in_one_line(tmp_path, capsys, flags, expected):
         script.main(argv)
     assert exit_.value.code == 2
     assert expected in capsys.readouterr().err.strip().splitlines()[-1]
+
+
+def write_following_artifact(folder: Path, gains: tuple[float, float, float], seeds=range(6)) -> Path:
+    """Episodes that replan every 2 steps: near the target each step moves the robot by `gains` x the
+    plan's step per axis; the plan made far from the target (step 0) and the one after success (step 6)
+    are followed exactly and must not count."""
+    rng = np.random.default_rng(1)
+    target, rows = np.array([0.09, 0.0, 0.86]), []
+    for seed in seeds:
+        position = target + [0.3, 0.0, 0.0]
+        for step in range(9):
+            if step == 2:
+                position = target + [0.05, 0.0, 0.0]  # arrived near the target
+            planned = step % 2 == 0
+            if planned:
+                plan_step = rng.uniform(-0.01, 0.01, size=3)
+                plan = [position + k * plan_step for k in range(3)]
+                follows = np.asarray(gains) if 2 <= step < 6 else np.ones(3)
+            rows.append({
+                "policy": "dd", "perturbation": "none", "seed": seed, "step": step,
+                "state": np.concatenate([position, [0.0]]),
+                "scene": json.dumps({"target_pos": target.tolist()}), "planned": planned,
+                "plan_positions": json.dumps([p.tolist() for p in plan]) if planned else "[]",
+                "success": step >= 6,
+            })
+            position = position + follows * plan_step
+    folder.mkdir()
+    pd.DataFrame(rows).to_parquet(folder / "episodes.parquet")
+    return folder
+
+
+def test_the_gain_says_which_axes_the_executed_steps_follow(tmp_path, capsys):
+    script = load_script()
+    artifact = write_following_artifact(tmp_path / "run", gains=(1.0, 0.5, 0.0))
+    script.main(["--artifact", str(artifact), "--json"])
+    (record,) = json.loads(capsys.readouterr().out)["following"]
+    # Plans at steps 2 and 4 are near the target and before success; step 0's is far, step 6's after success.
+    assert record["plans"] == 12 and record["steps_per_plan"] == 2.0
+    assert record["gain_x"] == pytest.approx(1.0)
+    assert record["gain_y"] == pytest.approx(0.5)
+    assert record["gain_z"] == pytest.approx(0.0, abs=1e-9)
+    assert record["executed_step_cm"] < record["planned_step_cm"]
+    assert record["miss_cm"] > 0.0
