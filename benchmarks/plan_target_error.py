@@ -89,6 +89,8 @@ def approach_chunks(steps: pd.DataFrame, target_key: str, radius: float) -> pd.D
 def summarise_following(chunks: pd.DataFrame) -> list[dict]:
     """Per policy row: the gain of the executed displacement on the planned one per axis, and the chunk's miss."""
     out = []
+    if chunks.empty:  # every plan on the approach was the episode's last step: nothing executed to compare
+        return out
     for (policy, perturbation), group in chunks.groupby(["policy", "perturbation"]):
         planned, executed = np.stack(group["planned"].to_list()), np.stack(group["executed"].to_list())
         record = {"policy": policy, "perturbation": perturbation, "plans": len(group), "steps_per_plan": float(group["steps"].mean())}
