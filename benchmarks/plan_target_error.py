@@ -140,8 +140,9 @@ def markdown_following(records: list[dict]) -> str:
     lines = [head, "|" + "---|" * 7]
     for r in records:
         gains = " / ".join(f"{r[f'gain_{a}']:.2f}" for a in AXES)
+        failed = "no failed episode" if np.isnan(r["miss_cm_failed"]) else f"{r['miss_cm_failed']:.1f}"
         lines.append(f"| {r['policy']} | `{r['perturbation']}` | {r['plans']} | {r['steps_per_plan']:.1f} | {gains} "
-                     f"| {r['planned_step_cm']:.2f} / {r['executed_step_cm']:.2f} | {r['miss_cm']:.1f} / {r['miss_cm_failed']:.1f} |")
+                     f"| {r['planned_step_cm']:.2f} / {r['executed_step_cm']:.2f} | {r['miss_cm']:.1f} / {failed} |")
     return "\n".join(lines)
 
 
