@@ -22,7 +22,7 @@ class DecisionDiffuserConfig(PlannerConfig):
     evaluate; s_{j+k} with `inverse_dynamics_lookahead` k); after `n_action_steps` (<= horizon - k;
     default 2, where Diffuser's is 8) such steps it replans: replanning more often cut its
     collisions on the state-based validation panel, while from cameras 8 steps per plan let the
-    actions follow the plans and won on ObstacleReach's camera panels (docs/RESULTS.md).
+    actions follow the plans and won on ObstacleReach's and EdgeGrasp's camera panels (docs/RESULTS.md).
     Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 
@@ -107,7 +107,7 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
-    # Planned steps executed before replanning, each from the observed state (<= horizon - inverse_dynamics_lookahead); 2 = replanning at 10 Hz at 20 Hz control, chosen on the state-based validation panel (the reference replans every step); from cameras use 8, chosen on ObstacleReach's camera validation panel (docs/RESULTS.md) (default 2).
+    # Planned steps executed before replanning, each from the observed state (<= horizon - inverse_dynamics_lookahead); 2 = replanning at 10 Hz at 20 Hz control, chosen on the state-based validation panel (the reference replans every step); from cameras use 8, chosen on ObstacleReach's camera validation panel and kept on EdgeGrasp's (docs/RESULTS.md) (default 2).
     n_action_steps: int = 2
     # What the U-Net predicts: "sample" (the clean states; learns faster, see the docstring) or "epsilon" (the noise, as the paper) (default "sample").
     prediction_type: str = "sample"
