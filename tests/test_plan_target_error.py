@@ -13,6 +13,17 @@ def load_script():
     return load_benchmark("plan_target_error")
 
 
+def trace_row(seed: int, step: int, position, target, plan: list | None, success: bool) -> dict:
+    """One step of a harness trace, with only the columns the script reads."""
+    return {
+        "policy": "dd", "perturbation": "none", "seed": seed, "step": step,
+        "state": np.concatenate([position, [0.0]]),
+        "scene": json.dumps({"target_pos": np.asarray(target).tolist()}), "planned": plan is not None,
+        "plan_positions": json.dumps([np.asarray(p).tolist() for p in plan]) if plan is not None else "[]",
+        "success": success,
+    }
+
+
 def write_artifact(folder: Path, follows: tuple[float, float, float], seeds=range(12)) -> Path:
     """Episodes whose plans on the approach end at mean + follows * (target - mean) per axis; the
     plans made far from the target (and after success) end elsewhere and must not count."""
@@ -25,13 +36,8 @@ def write_artifact(folder: Path, follows: tuple[float, float, float], seeds=rang
         for step, (distance, planned, success) in enumerate([(0.3, True, False), (0.05, True, False), (0.04, False, False),
                                                              (0.02, True, succeeds), (0.01, succeeds, succeeds)]):
             far = step == 0 or step == 4
-            rows.append({
-                "policy": "dd", "perturbation": "none", "seed": seed, "step": step,
-                "state": np.concatenate([target + [distance, 0.0, 0.0], [0.0]]),
-                "scene": json.dumps({"target_pos": target.tolist()}), "planned": planned,
-                "plan_positions": json.dumps([[0.0, 0.0, 0.0], (end + (5.0 if far else 0.0)).tolist()]) if planned else "[]",
-                "success": success,
-            })
+            plan = [[0.0, 0.0, 0.0], end + (5.0 if far else 0.0)] if planned else None
+            rows.append(trace_row(seed, step, target + [distance, 0.0, 0.0], target, plan, success))
     folder.mkdir()
     pd.DataFrame(rows).to_parquet(folder / "episodes.parquet")
     return folder
@@ -101,13 +107,7 @@ def write_following_artifact(folder: Path, gains: tuple[float, float, float], se
                 plan_step = rng.uniform(-0.01, 0.01, size=3)
                 plan = [position + k * plan_step for k in range(3)]
                 follows = np.asarray(gains) if 2 <= step < 6 else np.ones(3)
-            rows.append({
-                "policy": "dd", "perturbation": "none", "seed": seed, "step": step,
-                "state": np.concatenate([position, [0.0]]),
-                "scene": json.dumps({"target_pos": target.tolist()}), "planned": planned,
-                "plan_positions": json.dumps([p.tolist() for p in plan]) if planned else "[]",
-                "success": step >= 6,
-            })
+            rows.append(trace_row(seed, step, position, target, plan if planned else None, step >= 6))
             position = position + follows * plan_step
     folder.mkdir()
     pd.DataFrame(rows).to_parquet(folder / "episodes.parquet")
