@@ -11,6 +11,9 @@ from policy_helpers import current_observation, make_config, policy_and_batch
 
 from lerobot_diffuser.policies.common.encoder import ObservationEncoder
 from lerobot_diffuser.policies.common.policy import planned_states
+from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import (
+    DecisionDiffuserConfig,
+)
 from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser import (
     DecisionDiffuserPolicy,
 )
@@ -158,6 +161,39 @@ def test_invalid_settings_are_rejected_with_the_fix(overrides, message):
         make_config("diffuser", **overrides)
 
 
+@pytest.mark.parametrize(
+    ("dataset", "overrides", "expected"),
+    [
+        ("pusht_state_dataset", {"horizon": 16}, 2),  # no camera: replan every 2 steps
+        ("pusht_image_dataset", {"horizon": 16}, 8),  # cameras: 8 steps per plan
+        ("pusht_image_dataset", {"horizon": 8}, 7),  # capped at horizon - inverse_dynamics_lookahead
+        ("pusht_image_dataset", {"horizon": 16, "n_action_steps": 3}, 3),  # a value given is kept
+    ],
+)
+def test_decision_diffusers_default_chunk_is_2_without_cameras_and_8_with(dataset, overrides, expected, request, tmp_path):
+    assert DecisionDiffuserConfig().n_action_steps is None  # what `lerobot-train --policy.type=decision_diffuser` gets
+    policy, *_ = policy_and_batch("decision_diffuser", request.getfixturevalue(dataset), **{"n_action_steps": None, **overrides})
+    assert policy.config.n_action_steps == expected
+    assert policy._queues[ACTION].maxlen == expected
+    policy.save_pretrained(tmp_path)  # the checkpoint says what ran
+    assert DecisionDiffuserPolicy.from_pretrained(tmp_path).config.n_action_steps == expected
+
+
+def test_the_chunk_length_does_not_enter_training(pusht_image_dataset):
+    """n_action_steps is a sampling setting: a checkpoint trained at one chunk length is the one
+    trained at another, so a chunk length measured on one checkpoint is measured for its training."""
+    short, batch, *_ = policy_and_batch("decision_diffuser", pusht_image_dataset, n_action_steps=2)
+    long, long_batch, *_ = policy_and_batch("decision_diffuser", pusht_image_dataset, n_action_steps=7)
+    long.load_state_dict(short.state_dict())
+    assert batch.keys() == long_batch.keys()  # the same training windows
+    assert all(torch.equal(batch[key], long_batch[key]) for key in batch if isinstance(batch[key], torch.Tensor))
+    losses = []
+    for policy in (short, long):
+        torch.manual_seed(3)
+        losses.append(policy.forward(batch)[0].item())
+    assert losses[0] == losses[1]
+
+
 def test_decision_diffuser_needs_a_state_to_derive_actions_from():
     with pytest.raises(ValueError, match="horizon - 1"):
         make_config("decision_diffuser", n_action_steps=8)
@@ -238,6 +274,35 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
     # grad R = span * grad J for our J in [0, 1]: the paper's alpha per unit of raw return.
     assert seen["guide_scale"] == pytest.approx(0.1 * span) and seen["value_fn"] is not None
     assert policy.last_plan.conditioning["value_guidance"]
+
+
+@pytest.mark.parametrize("gain", [None, 0.5])
+def test_decision_diffuser_can_execute_its_plans_actions_open_loop(gain, pusht_state_dataset):
+    """--policy.open_loop_actions=true: between plans the plan's own actions f(planned s_j, planned
+    s_j+1) run as Diffuser runs its chunk, whatever the robot's drift; the state filter still keeps
+    its estimates in the observation history for the next plan."""
+    policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2,
+                                                          open_loop_actions=True, state_filter_gain=gain)
+    policy.eval()
+    observation = current_observation(batch)
+    drifted = {**observation, OBS_STATE: observation[OBS_STATE] + 0.3}
+    torch.manual_seed(0)
+    sent = [postprocessor(policy.select_action(dict(observation if step == 0 else drifted))).numpy() for step in range(4)]
+    record = policy.last_plan
+    assert record.action_source == "plan" and record.executed_steps == 4
+    np.testing.assert_allclose(np.stack(sent, axis=1), record.candidate_actions[:, 0, :4], atol=1e-4)
+    np.testing.assert_allclose(record.executed_actions, record.candidate_actions[:, 0, :4], atol=1e-4)
+    queued = policy._queues[OBS_STATE][-1]
+    raw = policy.state_guard.apply({OBS_STATE: drifted[OBS_STATE][:, None]})[0][OBS_STATE][:, -1]
+    assert torch.allclose(queued, raw) == (gain is None)  # the estimate replaced the reading
+
+    closed, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2, state_filter_gain=gain)
+    closed.load_state_dict(policy.state_dict())
+    closed.eval()
+    torch.manual_seed(0)
+    closed_sent = [postprocessor(closed.select_action(dict(observation if step == 0 else drifted))).numpy() for step in range(2)]
+    np.testing.assert_allclose(closed_sent[0], sent[0], atol=1e-4)  # the same plan
+    assert not np.allclose(closed_sent[1], sent[1], atol=1e-3)  # closed loop corrects for the drift
 
 
 @pytest.mark.parametrize(("lookahead", "gain"), [(1, None), (3, None), (1, 0.25)])

@@ -115,7 +115,7 @@ class PlannerConfig(DiffusionConfig):
                 "or fewer --policy.down_dims."
             )
         super().__post_init__()
-        if self.n_action_steps > self.horizon:
+        if self.n_action_steps is not None and self.n_action_steps > self.horizon:
             raise ValueError(
                 f"`n_action_steps` ({self.n_action_steps}) must be <= `horizon` ({self.horizon}): the planner "
                 f"can only execute actions it planned. Lower --policy.n_action_steps or raise --policy.horizon."
@@ -130,7 +130,7 @@ class PlannerConfig(DiffusionConfig):
                 f"n_groups ({self.n_groups}): the value head's stages of {half} and {self.value_hidden_dim} channels "
                 f"are group-normalised in {self.n_groups} groups. Use e.g. --policy.value_hidden_dim={good}."
             )
-        if self.n_action_steps < 1 or self.n_obs_steps < 1:
+        if (self.n_action_steps is not None and self.n_action_steps < 1) or self.n_obs_steps < 1:
             raise ValueError("`n_action_steps` and `n_obs_steps` must be >= 1.")
         if self.num_candidates is not None and self.num_candidates < 1:
             raise ValueError(f"`num_candidates` must be >= 1, got {self.num_candidates}.")

@@ -1,3 +1,4 @@
+import logging
 from dataclasses import dataclass
 
 from lerobot.configs import PreTrainedConfig
@@ -6,6 +7,11 @@ from lerobot_diffuser.policies.common.configuration_planner import (
     RETURN_LABEL_COMMAND,
     PlannerConfig,
 )
+
+# n_action_steps when none is given (see its help): replanning every 2 steps won on the state-based
+# validation panel, 8 steps per plan on both camera tasks' validation panels (docs/RESULTS.md).
+STATE_N_ACTION_STEPS = 2
+CAMERA_N_ACTION_STEPS = 8
 
 
 @PreTrainedConfig.register_subclass("decision_diffuser")
@@ -19,10 +25,11 @@ class DecisionDiffuserConfig(PlannerConfig):
     guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
     a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
     each control step j from the *observed* state s_j and the plan's state s_{j+1} (as Ajay et al.
-    evaluate; s_{j+k} with `inverse_dynamics_lookahead` k); after `n_action_steps` (<= horizon - k;
-    default 2, where Diffuser's is 8) such steps it replans: replanning more often cut its
-    collisions on the state-based validation panel, while from cameras 8 steps per plan let the
-    actions follow the plans and won on ObstacleReach's and EdgeGrasp's camera panels (docs/RESULTS.md).
+    evaluate; s_{j+k} with `inverse_dynamics_lookahead` k); after `n_action_steps` (<= horizon - k)
+    such steps it replans. Unset, `n_action_steps` is chosen when the policy is made: 2 without
+    cameras (replanning more often cut its collisions on the state-based validation panel), 8 with
+    cameras (there 8 steps per plan let the actions follow the plans and won on ObstacleReach's and
+    EdgeGrasp's camera validation panels; docs/RESULTS.md); Diffuser's default is 8 either way.
     Inherits LeRobot's `DiffusionConfig` fields; the planning window, encoder, U-Net and scheduler
     fields and their defaults are as documented in `DiffuserConfig`. The ones specific to it:
 
@@ -65,6 +72,9 @@ class DecisionDiffuserConfig(PlannerConfig):
         inverse_dynamics_weight: weight of its loss next to the diffusion loss (default 1.0).
         inverse_dynamics_observation: whether the head also reads the observation embedding (default
             True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
+        open_loop_actions: between plans, run the plan's own actions f(planned s_j, planned
+            s_{j+k}) open loop, as Diffuser runs its chunk (default False: each action from the
+            observed state, as Ajay et al.).
         inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
             (default 0), so the head stays sensible on a planned next state as rough as the planner's.
         inverse_dynamics_state_noise: Gaussian noise in the state's own units (metres for robosuite's
@@ -107,8 +117,8 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
-    # Planned steps executed before replanning, each from the observed state (<= horizon - inverse_dynamics_lookahead); 2 = replanning at 10 Hz at 20 Hz control, chosen on the state-based validation panel (the reference replans every step); from cameras use 8, chosen on ObstacleReach's camera validation panel and kept on EdgeGrasp's (docs/RESULTS.md) (default 2).
-    n_action_steps: int = 2
+    # Planned steps executed before replanning, each from the observed state (<= horizon - inverse_dynamics_lookahead); null = chosen from the features when the policy is made: 2 without cameras (replanning at 10 Hz at 20 Hz control, chosen on the state-based validation panel; the reference replans every step), 8 with cameras (chosen on ObstacleReach's camera validation panel and kept on EdgeGrasp's, docs/RESULTS.md), capped at horizon - inverse_dynamics_lookahead; the checkpoint records the value (default null).
+    n_action_steps: int | None = None
     # What the U-Net predicts: "sample" (the clean states; learns faster, see the docstring) or "epsilon" (the noise, as the paper) (default "sample").
     prediction_type: str = "sample"
     # Clip predicted clean states to the normalised range [-1, 1].
@@ -147,6 +157,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_weight: float = 1.0
     # Give the inverse-dynamics head the observation embedding as well as (s_t, s_t+1); false = the pair alone, as the reference (default true).
     inverse_dynamics_observation: bool = True
+    # Between plans, execute the plan's own actions f(planned s_j, planned s_j+k) open loop, as Diffuser executes its chunk, instead of recomputing each from the observed state (the paper's closed loop) (default false).
+    open_loop_actions: bool = False
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
     # Std, in the state's own units (metres for robosuite positions, as the obs_noise perturbation), of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none (default 0).
@@ -176,7 +188,7 @@ class DecisionDiffuserConfig(PlannerConfig):
                 f"dynamics reads the planned state that many steps ahead; pass --policy.inverse_dynamics_lookahead "
                 f"between 1 and {self.horizon - 1} (default 1)."
             )
-        if self.n_action_steps > self.horizon - k:
+        if self.n_action_steps is not None and self.n_action_steps > self.horizon - k:
             raise ValueError(
                 f"decision_diffuser derives action t from planned states t and t+{k} (inverse_dynamics_lookahead), so "
                 f"`n_action_steps` ({self.n_action_steps}) must be <= horizon - {k} ({self.horizon - k}); lower "
@@ -224,8 +236,20 @@ class DecisionDiffuserConfig(PlannerConfig):
     def weights(self) -> list[float]:
         return list(self.condition_weights) if self.condition_weights else [self.guidance_weight] * len(self.condition_keys)
 
+    def resolve_n_action_steps(self) -> None:
+        """`n_action_steps` None -> 2 without cameras, 8 with (capped at horizon - lookahead), once the
+        features are known; the checkpoint then records the number that ran."""
+        if self.n_action_steps is None:
+            chosen = CAMERA_N_ACTION_STEPS if self.image_features else STATE_N_ACTION_STEPS
+            self.n_action_steps = min(chosen, self.horizon - self.inverse_dynamics_lookahead)
+            logging.info(
+                "decision_diffuser: n_action_steps=%d (%s; pass --policy.n_action_steps=K to choose)",
+                self.n_action_steps, "cameras" if self.image_features else "no camera",
+            )
+
     def validate_features(self) -> None:
         super().validate_features()
+        self.resolve_n_action_steps()
         if self.train_value:
             self.check_value_feature(required=True)
         if self.num_candidates is None:  # the shared field allows None for Diffuser's value-head default

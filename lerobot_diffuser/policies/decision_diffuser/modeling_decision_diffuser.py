@@ -270,11 +270,17 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         plan's s_j, for the pair and the observation embedding alike, kept in the observation
         history in place of the reading (with `state_filter_velocity_gain`, the alpha-beta estimate
         that `select_action` put there); at a planning step the action is the new plan's own first
-        one (the plan was drawn from the estimate).
+        one (the plan was drawn from the estimate). With `open_loop_actions` the plan's own actions,
+        f(planned s_j, planned s_{j+k}), run between plans as Diffuser runs its chunk (the record's
+        action_source stays "plan"); the state filter still keeps its estimates in the history.
         """
         planned = super().select_action(batch, **kwargs)  # replans when due; the open-loop action
         record = self.last_plan
         step = record.executed_steps - 1
+        if self.config.open_loop_actions:
+            if step > 0:
+                self._filtered_state(self._history_batch(batch), step)  # the estimate replaces the reading
+            return planned
         record.action_source = "inverse_dynamics_from_observed_state"
         if step == 0:
             # The plan was just drawn from this observation (its step 0 is the state it was inpainted
