@@ -189,11 +189,20 @@ def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):
 def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint, tmp_path):
     out = tmp_path / "rows"
     run_cli("lerobot-diffuser-eval", *ENV, f"--policies={{one: {reach_checkpoint}, five: '{reach_checkpoint} --num_candidates=5'}}",
-            "--seeds=[5]", "--max_steps=8", f"--output_dir={out}")
+            "--seeds=[5]", "--max_steps=8", "--perturbations=[none, n_action_steps=2]", f"--output_dir={out}")
     steps = pd.read_parquet(out / "episodes.parquet")
     planned = steps[steps["n_candidates"] > 0]
     assert set(planned[planned["policy"] == "one"]["n_candidates"]) == {3}  # the checkpoint's own setting
     assert set(planned[planned["policy"] == "five"]["n_candidates"]) == {5}
+    # Each row's settings as its policy was built: the row flag for its policy, the perturbation for its row only.
+    rows = json.loads((out / "metrics.json").read_text())["rows"]
+    ran = {key: (row["settings"]["num_candidates"], row["settings"]["n_action_steps"], row["settings"]["horizon"])
+           for key, row in rows.items()}
+    assert ran == {"one|none": (3, 4, 8), "one|n_action_steps=2": (3, 2, 8),
+                   "five|none": (5, 4, 8), "five|n_action_steps=2": (5, 2, 8)}
+    assert rows["one|none"]["settings"]["num_inference_steps"] == 10  # the default, resolved where the config says none
+    report = (out / "report.md").read_text().split("## Settings that ran")[1]
+    assert "| five | n_action_steps=2 | horizon 8, n_action_steps 2, num_inference_steps 10, num_candidates 5," in report
     assert json.loads((out / "config.json").read_text())["checkpoints"]["five"]["overrides"] == ["--num_candidates=5"]
 
     bad = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",

@@ -177,7 +177,9 @@ class LeRobotAgent:
         self._torch = torch
         self.has_camera = bool(config.image_features)
         self.config_fields = {f.name for f in dataclasses.fields(config)}
-        self.n_action_steps = getattr(config, "n_action_steps", None)
+        self.sampling = sampling_settings(self.policy)
+        # As built: a policy may resolve it when made (Decision Diffuser's unset n_action_steps).
+        self.n_action_steps = self.sampling.get("n_action_steps")
         feasibility = getattr(config, "feasibility", None)
         self.uses_collision_scene = bool(feasibility is not None and feasibility.collision and not feasibility.collision_mjcf)
         self.latency_budget_ms = getattr(feasibility, "latency_budget_ms", None)
@@ -213,6 +215,29 @@ class LeRobotAgent:
         after = getattr(self.policy, "last_plan", None)
         self.last_plan = after if after is not None and after is not before else None
         return action.to("cpu").numpy()[0]
+
+
+# The settings a row samples with, read from the built policy: after the checkpoint, the row's flags, the
+# perturbation's overrides and whatever the policy resolves when made (Decision Diffuser's unset n_action_steps).
+SAMPLING_FIELDS = ("horizon", "n_action_steps", "num_inference_steps", "num_candidates", "sampling_temperature",
+                   "guidance_weight", "target_return", "conditions", "condition_targets", "condition_weights",
+                   "state_filter_gain", "open_loop_actions", "warm_start")
+
+
+def sampling_settings(policy) -> dict:
+    """The SAMPLING_FIELDS the policy's config has and sets (None = not used), as JSON values."""
+    config = policy.config
+    settings = {}
+    for name in SAMPLING_FIELDS:
+        value = getattr(config, name, None)
+        if value is not None:
+            settings[name] = list(value) if isinstance(value, tuple) else value
+    model = getattr(policy, "diffusion", None)  # LeRobot's Diffusion Policy resolves None steps in its model
+    if model is not None and getattr(model, "num_inference_steps", None) is not None:
+        settings["num_inference_steps"] = int(model.num_inference_steps)
+    elif "num_inference_steps" not in settings and getattr(config, "num_train_timesteps", None):
+        settings["num_inference_steps"] = config.num_train_timesteps  # ours: None = every training step
+    return settings
 
 
 def _batched(observation: dict) -> dict:

@@ -258,6 +258,9 @@ class Harness:
             "notes": self.notes,
             "not_applicable": {},
             "policy_info": {},
+            # "policy|perturbation" -> the row's info, its sampling settings as built included (a perturbation
+            # may override them, so they are the row's, not the policy's).
+            "row_info": {},
         }
 
     def run(self) -> Path:
@@ -288,6 +291,7 @@ class Harness:
                     "flags and checkpoints, or start a new --output_dir."
                 )
             config["not_applicable"], config["policy_info"] = stored["not_applicable"], stored["policy_info"]
+            config["row_info"] = stored.get("row_info", {})
         (out / "seeds.json").write_text(json.dumps({"seeds": self.panel, "spec": cfg.seeds}, indent=1))
         self._write_config(out, config)
 
@@ -330,6 +334,7 @@ class Harness:
                 progress.update(n_todo)
             else:
                 config["policy_info"][policy] = info
+                config["row_info"][key] = info
             self._write_config(out, config)
 
         def on_episode(key, rows) -> None:
@@ -471,6 +476,7 @@ def _policy_info(agent) -> dict:
         "has_camera": agent.has_camera,
         "latency_budget_ms": getattr(agent, "latency_budget_ms", None),
         "state_range": None if state_range is None else [state_range[0].tolist(), state_range[1].tolist()],
+        "sampling": getattr(agent, "sampling", {}),
     }
 
 

@@ -144,6 +144,9 @@ def finalize(out: Path, merge_parts: bool = True) -> Path:
             labels = {f["seed"]: f["label"] for f in failures if f["policy"] == policy and f["perturbation"] == perturbation}
             group["disagreement"] = disagreement_metrics([summaries[k] for k in keys], labels)
             group["value_head"] = value_metrics([summaries[k] for k in keys])
+            settings = (config.get("row_info", {}).get(f"{policy}|{perturbation}") or {}).get("sampling")
+            if settings:  # runs before rows recorded their settings have none
+                group["settings"] = settings
             metrics["rows"][f"{policy}|{perturbation}"] = {"policy": policy, "perturbation": perturbation, **group}
     (out / "metrics.json").write_text(json.dumps(metrics, indent=1))
     (out / "failures.json").write_text(json.dumps(failures, indent=1))
@@ -201,6 +204,7 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
         table += [[k.split("|")[0], "n/a"] + ["n/a"] * (len(HEADER) - 2) for k in na if k.split("|")[1] == perturbation]
         if table:
             lines += [f"\n## perturbation `{perturbation}`\n", _table(table)]
+    lines += _settings_section(rows)
     if na:
         lines.append("\n## Not applicable\n")
         lines += [f"- `{k.split('|')[0]}` under `{k.split('|')[1]}`: {reason}" for k, reason in na.items()]
@@ -227,6 +231,29 @@ def render_report(config: dict, metrics: dict, failures: list[dict]) -> str:
     lines.append("\nPlots: `success_collision.png`, `paths.png`.\n")
     lines += ["\n## Trace columns (`episodes.parquet`)\n", *glossary()]
     return "\n".join(lines) + "\n"
+
+
+def _settings_section(rows: dict) -> list[str]:
+    """What each row sampled with, as its policy was built (a default resolved from the data included)."""
+    with_settings = [r for r in rows.values() if r.get("settings")]
+    if not with_settings:
+        return []
+    lines = [
+        "\n## Settings that ran\n",
+        "Per row, read from the policy as built: the checkpoint's config with the row's flags, the perturbation's "
+        "overrides and any value the policy chose when made (Decision Diffuser's unset n_action_steps).\n",
+        "| policy | perturbation | settings |\n|---|---|---|",
+    ]
+    for r in with_settings:
+        cells = ", ".join(f"{name} {_setting(value)}" for name, value in r["settings"].items())
+        lines.append(f"| {r['policy']} | {r['perturbation']} | {cells} |")
+    return lines
+
+
+def _setting(value) -> str:
+    if isinstance(value, list):
+        return "[" + ", ".join(_setting(v) for v in value) + "]"
+    return str(value).lower() if isinstance(value, bool) else str(value)
 
 
 def _auc(metric: dict | None) -> str:
