@@ -83,6 +83,39 @@ def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
 
 
 @pytest.mark.parametrize(
+    ("command", "args", "sentence"),
+    [
+        ("lerobot-train", ["--policy.type=decision_diffuser", "--policy.open_loop_actions=maybe"],
+         "--policy.open_loop_actions: 'maybe' is not true or false; pass one, e.g. --policy.open_loop_actions=false (the default)."),
+        ("lerobot-train", ["--policy.type=diffuser", "--policy.down_dims=abc"],
+         "--policy.down_dims: 'abc' is not a list of integers; pass one, e.g. --policy.down_dims=[64,128,256] (the default)."),
+        ("lerobot-train", ["--policy.type=decision_diffuser", "--policy.n_action_steps=all"],
+         "--policy.n_action_steps: 'all' is not an integer or null; pass one, e.g. --policy.n_action_steps=null (the default)."),
+        ("lerobot-diffuser-collect", ["--episodes=many"],
+         "--episodes: 'many' is not an integer; pass one, e.g. --episodes=EPISODES_DEFAULT (the default)."),
+    ],
+)
+def test_a_value_of_the_wrong_type_names_the_flag_its_type_and_default(tmp_path, command, args, sentence):
+    from lerobot_diffuser.data.collect import CollectConfig
+
+    if command == "lerobot-train":
+        args = [*args, "--dataset.repo_id=local/x", f"--dataset.root={tmp_path / 'data'}", f"--output_dir={tmp_path / 'out'}"]
+    else:
+        args = [*args, f"--root={tmp_path / 'out'}"]
+    result, lines = run_command(command, *args, home=tmp_path)
+    assert_one_line_error(result, lines, sentence.replace("EPISODES_DEFAULT", str(CollectConfig.episodes)))
+    assert not (tmp_path / "out").exists()
+
+
+def test_lerobot_s_own_policies_keep_lerobot_s_parse_errors(tmp_path):
+    """A guest: the sentence above is for our configs; LeRobot's Diffusion Policy keeps LeRobot's message."""
+    result, _ = run_command("lerobot-train", "--policy.type=diffusion", "--policy.horizon=abc", "--dataset.repo_id=local/x",
+                            f"--dataset.root={tmp_path / 'data'}", f"--output_dir={tmp_path / 'out'}", home=tmp_path)
+    assert result.returncode != 0 and "Couldn't parse 'abc' into an int" in result.stderr
+    assert "is not an integer; pass one" not in result.stderr
+
+
+@pytest.mark.parametrize(
     ("flag", "sentence"),
     [
         ("--episodes=0", "--episodes=0 must be at least 1."),

@@ -17,8 +17,11 @@ message only as `__cause__`. What happens next depends on where the class sits:
 So the fix sits where the message is dropped, scoped to what is ours:
 - `decode_dataclass`, for a class of this package, re-raises its own `ValueError` as a
   `ConfigValidationError` (a `DecodingError` that carries the message and passes unchanged through
-  draccus's nested decoding) and names missing required flags; any other class is decoded by
-  draccus as it was;
+  draccus's nested decoding), names missing required flags, and turns a field value that does not
+  parse (`--policy.open_loop_actions=maybe`; in `lerobot-train` draccus's union around `--policy`
+  printed it as a block under "Could not decode the value into any of the given types" and exited
+  1) into a sentence naming the flag, the type expected and the default; any other class is
+  decoded by draccus as it was;
 - `decode_choice_class`, for a registry of ours (`--reward.type`, the collector's `--env.type`) or in
   one of our commands, names a missing or unknown `--x.type` with the choices;
 - the parser turns a `ConfigValidationError` (so: a config of ours rejected its values) into one
@@ -187,11 +190,68 @@ def _decode_dataclass(cls, values, path=()):
         _check_required_fields(cls, values, path)
     try:
         return _draccus_decode_dataclass(cls, values, path)
+    except ConfigValidationError:
+        raise
+    except DecodingError as error:
+        # A field's value that does not parse ("Couldn't parse 'maybe' into a bool"): draccus names the
+        # field without its flag, and in LeRobot's commands the union around `--policy` buries it in a
+        # block of lines that exits 1. Name the flag, its type and its default.
+        if len(error.key_path) > len(path):
+            raise ConfigValidationError(error.key_path, _unparsed_field_message(cls, path, values, error)) from error
+        raise
     except ParsingError as error:
-        # Only the bare ParsingError of a failed instantiation; DecodingErrors are draccus's own.
+        # Only the bare ParsingError of a failed instantiation; other DecodingErrors are draccus's own.
         if type(error) is ParsingError and isinstance(error.__cause__, ValueError):
             raise ConfigValidationError(path, str(error.__cause__)) from error.__cause__
         raise
+
+
+def _unparsed_field_message(cls, path: tuple[str, ...], values, error: DecodingError) -> str:
+    origin = typing.get_origin(cls) or cls
+    name = error.key_path[len(path)]
+    field = next((f for f in dataclasses.fields(origin) if f.name == name), None)
+    if field is None or not isinstance(values, dict) or name not in values:
+        return f"{_flag(error.key_path)}: {' '.join(error.message.split())}"
+    flag, raw = _flag((*path, name)), values[name]
+    hint = _field_types(origin).get(name, field.type)
+    if field.default is not dataclasses.MISSING:
+        default = field.default
+    elif field.default_factory is not dataclasses.MISSING:
+        default = field.default_factory()
+    else:
+        return f"{flag}: {_quoted(raw)} is not {_type_name(hint)}; pass one."
+    return f"{flag}: {_quoted(raw)} is not {_type_name(hint)}; pass one, e.g. {flag}={_shown(default)} (the default)."
+
+
+def _quoted(value) -> str:
+    return f"'{value}'" if isinstance(value, str) else _shown(value)
+
+
+def _shown(value) -> str:
+    if isinstance(value, str):
+        return value
+    if isinstance(value, tuple):
+        value = list(value)
+    try:
+        return json.dumps(value, separators=(",", ":"))
+    except TypeError:
+        return str(value)
+
+
+_TYPE_NAMES = {bool: ("true or false", "booleans"), int: ("an integer", "integers"), float: ("a number", "numbers"),
+               str: ("a string", "strings")}
+
+
+def _type_name(hint, plural: bool = False) -> str:
+    if hint in _TYPE_NAMES:
+        return _TYPE_NAMES[hint][plural]
+    args = [a for a in typing.get_args(hint) if a is not type(None) and a is not Ellipsis]
+    origin = typing.get_origin(hint)
+    if origin in (list, tuple, typing.Sequence) and len(set(args)) == 1:
+        return f"a list of {_type_name(args[0], plural=True)}"
+    if len(args) < len(typing.get_args(hint)) and origin not in (list, tuple) and len(args) == 1:  # X | None
+        return f"{_type_name(args[0], plural)} or null"
+    return str(hint).replace("typing.", "")
 
 
 def _decode_choice_class(cls, raw_value, path=()):
