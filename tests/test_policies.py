@@ -460,6 +460,27 @@ def test_decision_diffusers_inverse_dynamics_can_follow_the_pair_alone(pusht_sta
         make_config("decision_diffuser", inverse_dynamics_next_state_noise=-1.0)
 
 
+def test_decision_diffusers_state_noise_can_be_a_fraction_of_each_dimensions_range(pusht_state_dataset):
+    """--policy.inverse_dynamics_state_noise_units=range: the head's noise is a fraction of each state
+    dimension's range in the training data, whatever the state's units (PushT's are pixels): 0.05 of
+    the range is 0.1 in the [-1, 1] the state is normalised to; in the state's own units it is 5 pixels
+    over each dimension's range."""
+    fraction, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_state_noise=0.05,
+                                           inverse_dynamics_state_noise_units="range")
+    pixels, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_state_noise=5.0)
+    keys = list(fraction.config.planned_state_features)  # the agent's position and the scene's state
+    low = torch.cat([fraction.units.stat(key, "min") for key in keys])
+    high = torch.cat([fraction.units.stat(key, "max") for key in keys])
+    varies = (high - low) > 1e-6  # dimensions without range get no noise in either units
+    assert varies[:2].all() and (high - low)[:2].min() > 1  # the agent's position spans pixels: the two settings differ
+    torch.testing.assert_close(fraction._state_noise_std(), torch.where(varies, 0.1, 0.0))
+    torch.testing.assert_close(pixels._state_noise_std()[:2], 5.0 * 2 / (high - low)[:2])
+    loss, info = fraction.forward(batch)
+    assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
+    with pytest.raises(ValueError, match="inverse_dynamics_state_noise_units.*range"):
+        make_config("decision_diffuser", inverse_dynamics_state_noise_units="metres")
+
+
 def test_decision_diffusers_inverse_dynamics_can_train_from_a_perturbed_current_state(pusht_state_dataset):
     """inverse_dynamics_state_noise (the state's own units): the head learns to act from s_t and an
     observation embedding whose states carry one shared draw of noise (as a state estimate's error

@@ -80,6 +80,9 @@ class DecisionDiffuserConfig(PlannerConfig):
         inverse_dynamics_state_noise: Gaussian noise in the state's own units (metres for robosuite's
             positions) on s_t and on the states of the head's observation embedding, one draw for both
             (default 0), so it acts sensibly from a state estimate that is off by as much.
+        inverse_dynamics_state_noise_units: what `inverse_dynamics_state_noise` is measured in: "state"
+            (the state's own units, default) or "range" (a fraction of each dimension's range in the
+            training data, the same for any units: 0.025 is 1 cm on a 40 cm range).
         inverse_dynamics_state_noise_fraction: the share of training windows whose head input carries
             that noise, drawn per window (default 1.0: every one); the others keep the data's states, so
             the head also sees the exact current state a clean estimate is close to.
@@ -163,6 +166,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_next_state_noise: float = 0.0
     # Std, in the state's own units (metres for robosuite positions, as the obs_noise perturbation), of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none (default 0).
     inverse_dynamics_state_noise: float = 0.0
+    # Units of inverse_dynamics_state_noise: "state" (the state's own units) or "range" (a fraction of each state dimension's min-max range in the training data, whatever its units) (default "state").
+    inverse_dynamics_state_noise_units: str = "state"
     # Share of training windows, drawn per window, whose inverse-dynamics input carries inverse_dynamics_state_noise; the others keep the data's states (default 1.0: every window).
     inverse_dynamics_state_noise_fraction: float = 1.0
 
@@ -202,6 +207,12 @@ class DecisionDiffuserConfig(PlannerConfig):
         for name in ("inverse_dynamics_next_state_noise", "inverse_dynamics_state_noise"):
             if getattr(self, name) < 0:
                 raise ValueError(f"`{name}` must be >= 0 (a std), got {getattr(self, name)}; pass e.g. --policy.{name}=0.01, or 0 for none.")
+        if self.inverse_dynamics_state_noise_units not in ("state", "range"):
+            raise ValueError(
+                f"`inverse_dynamics_state_noise_units` must be \"state\" or \"range\", got "
+                f"{self.inverse_dynamics_state_noise_units!r}; pass --policy.inverse_dynamics_state_noise_units=range "
+                "for a fraction of each dimension's range in the data, or state (the default) for the state's own units."
+            )
         if not 0.0 < self.inverse_dynamics_state_noise_fraction <= 1.0:
             raise ValueError(
                 f"`inverse_dynamics_state_noise_fraction` must be in (0, 1] (a share of training windows), got "

@@ -226,15 +226,21 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         return {"state_noise_std": self._state_noise_std()}
 
     def _state_noise_std(self) -> Tensor | None:
-        """`inverse_dynamics_state_noise` (the state's own units) per planned-state dimension in
+        """`inverse_dynamics_state_noise` (the state's own units, or with `inverse_dynamics_state_noise_units`
+        "range" a fraction of each dimension's range in the data) per planned-state dimension in
         normalised units, zero where the data has no range (the state guard fixes those at inference,
         so no noise reaches them there); None when it is 0."""
         noise = self.config.inverse_dynamics_state_noise
         if noise == 0:
             return None
         blocks = split_state_blocks(self.config)
-        ones = torch.ones(1, self.config.state_dim, device=self.units.stat(OBS_STATE, "min").device)
-        slope = (self.units.map_blocks(blocks, ones, inverse=False) - self.units.map_blocks(blocks, 0 * ones, inverse=False))[0]
+        if self.config.inverse_dynamics_state_noise_units == "range":
+            low = torch.cat([self.units.stat(key, "min") for key, _ in blocks])[None]
+            high = torch.cat([self.units.stat(key, "max") for key, _ in blocks])[None]
+        else:
+            low = torch.zeros(1, self.config.state_dim, device=self.units.stat(OBS_STATE, "min").device)
+            high = low + 1  # one unit of the state
+        slope = (self.units.map_blocks(blocks, high, inverse=False) - self.units.map_blocks(blocks, low, inverse=False))[0]
         constant = torch.zeros_like(slope, dtype=torch.bool)
         start = 0
         for key, dim in blocks:
