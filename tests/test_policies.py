@@ -179,6 +179,25 @@ def test_decision_diffusers_default_chunk_is_2_without_cameras_and_8_with(datase
     assert DecisionDiffuserPolicy.from_pretrained(tmp_path).config.n_action_steps == expected
 
 
+@pytest.mark.parametrize(
+    ("dataset", "overrides", "expected"),
+    [
+        ("pusht_state_dataset", {}, 3.0),  # no camera: the weight chosen on the state-based validation panel
+        ("pusht_image_dataset", {}, 1.2),  # cameras: the weight every camera result ran at
+        ("pusht_state_dataset", {"guidance_weight": 1.5}, 1.5),  # a value given is kept
+    ],
+)
+def test_decision_diffusers_default_guidance_is_3_without_cameras_and_1_2_with(dataset, overrides, expected, request, tmp_path):
+    assert DecisionDiffuserConfig().guidance_weight is None  # what `lerobot-train --policy.type=decision_diffuser` gets
+    policy, batch, *_ = policy_and_batch("decision_diffuser", request.getfixturevalue(dataset), **{"guidance_weight": None, **overrides})
+    assert policy.config.guidance_weight == expected and policy.config.weights == [expected]
+    policy.eval()
+    policy.predict_action_chunk(current_observation(batch))
+    assert policy.last_plan.conditioning["guidance_weight"] == expected  # the plan says what it ran at
+    policy.save_pretrained(tmp_path)  # and so does the checkpoint
+    assert DecisionDiffuserPolicy.from_pretrained(tmp_path).config.guidance_weight == expected
+
+
 def test_the_chunk_length_does_not_enter_training(pusht_image_dataset):
     """n_action_steps is a sampling setting: a checkpoint trained at one chunk length is the one
     trained at another, so a chunk length measured on one checkpoint is measured for its training."""

@@ -14,8 +14,8 @@ policies:
   diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1 --warm_start=false
   diffuser_16_ranked: outputs/train/obstacle_reach_diffuser --num_candidates=16 --warm_start=false
   diffuser_guided_16_ranked: outputs/train/obstacle_reach_diffuser --guide_scale=10 --num_candidates=16 --warm_start=false
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
-  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=4 --feasibility.collision=true
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser --guidance_weight=1.2
+  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser --num_candidates=4 --feasibility.collision=true --guidance_weight=1.2
   mpc: builtin
   expert: builtin
 seeds: test

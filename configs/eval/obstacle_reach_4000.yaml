@@ -16,8 +16,8 @@ policies:
   diffusion: outputs/train/obstacle_reach_diffusion_4000
   diffuser: outputs/train/obstacle_reach_diffuser_4000
   diffuser_1_candidate: outputs/train/obstacle_reach_diffuser_4000 --num_candidates=1 --warm_start=false
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5
-  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --num_candidates=16 --feasibility.collision=true
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --guidance_weight=1.2
+  decision_diffuser_filters: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --num_candidates=16 --feasibility.collision=true --guidance_weight=1.2
   mpc: builtin
   expert: builtin
 seeds: test

@@ -9,7 +9,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_replan_2: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2
+  decision_diffuser_replan_2: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --guidance_weight=1.2
 seeds: test
 perturbations:
   - none

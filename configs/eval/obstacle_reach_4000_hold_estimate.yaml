@@ -11,7 +11,7 @@ env:
   obs_type: state
 policies:
   diffuser: outputs/train/obstacle_reach_diffuser_hold_4000
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25 --guidance_weight=1.2
 seeds: test
 perturbations:
   - none

@@ -10,7 +10,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --guidance_weight=1.2
   decision_diffuser_w3: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --guidance_weight=3.0
 seeds: test
 perturbations:

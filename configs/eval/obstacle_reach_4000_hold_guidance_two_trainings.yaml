@@ -11,7 +11,7 @@ env:
 policies:
   dd_default_w3: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --guidance_weight=3.0
   dd_default_seed1001_w3: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_seed1001_4000 --state_filter_gain=0.5 --guidance_weight=3.0
-  dd_default_seed1001: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_seed1001_4000 --state_filter_gain=0.5
+  dd_default_seed1001: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_seed1001_4000 --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: test
 perturbations:
   - none

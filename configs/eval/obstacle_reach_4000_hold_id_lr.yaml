@@ -11,8 +11,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_id_lr: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=null
-  decision_diffuser_id_lr_filter_025: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25
+  decision_diffuser_id_lr: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=null --guidance_weight=1.2
+  decision_diffuser_id_lr_filter_025: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25 --guidance_weight=1.2
 seeds: test
 perturbations:
   - none

@@ -12,8 +12,8 @@ env:
   obs_type: state
 policies:
   diffuser: outputs/train/obstacle_reach_diffuser_hold_4000
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5
-  decision_diffuser_state_noise: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=0.5
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --guidance_weight=1.2
+  decision_diffuser_state_noise: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: test
 perturbations:
   - none

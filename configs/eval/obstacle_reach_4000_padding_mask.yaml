@@ -11,7 +11,7 @@ env:
   obs_type: state
 policies:
   diffuser: outputs/train/obstacle_reach_diffuser_4000
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --guidance_weight=1.2
 seeds: test
 perturbations:
   - none

@@ -20,7 +20,7 @@ policies:
   diffusion: outputs/train/obstacle_reach_diffusion_4000
   diffuser: outputs/train/obstacle_reach_diffuser_4000
   diffuser_filters: outputs/train/obstacle_reach_diffuser_4000 --feasibility.collision=true
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --guidance_weight=1.2
   mpc: builtin
   expert: builtin
 seeds: test

@@ -9,7 +9,7 @@ env:
 policies:
   diffusion: outputs/train/obstacle_reach_diffusion
   diffuser: outputs/train/obstacle_reach_diffuser --num_candidates=1 --warm_start=false
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser --guidance_weight=1.2
   mpc: builtin
 seeds: test
 perturbations:

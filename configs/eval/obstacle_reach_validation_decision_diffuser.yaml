@@ -10,11 +10,11 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_episode_return: outputs/train/obstacle_reach_decision_diffuser
-  dd_return_to_go: outputs/train/obstacle_reach_decision_diffuser_rtg
-  dd_episode_return_epsilon: outputs/train/obstacle_reach_decision_diffuser_epsilon
-  dd_4_steps: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4
-  dd_4_steps_replan_every_step: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4 --n_action_steps=1
+  dd_episode_return: outputs/train/obstacle_reach_decision_diffuser --guidance_weight=1.2
+  dd_return_to_go: outputs/train/obstacle_reach_decision_diffuser_rtg --guidance_weight=1.2
+  dd_episode_return_epsilon: outputs/train/obstacle_reach_decision_diffuser_epsilon --guidance_weight=1.2
+  dd_4_steps: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4 --guidance_weight=1.2
+  dd_4_steps_replan_every_step: outputs/train/obstacle_reach_decision_diffuser --num_inference_steps=4 --n_action_steps=1 --guidance_weight=1.2
 seeds: 2000000:2000020
 perturbations:
   - none

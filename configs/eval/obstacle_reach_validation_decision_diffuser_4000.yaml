@@ -9,9 +9,9 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd4000_20_steps: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=20
-  dd4000_10_steps: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=10
-  dd4000_5_steps: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5
+  dd4000_20_steps: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=20 --guidance_weight=1.2
+  dd4000_10_steps: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=10 --guidance_weight=1.2
+  dd4000_5_steps: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -10,13 +10,13 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_2000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/002000/pretrained_model
-  dd_4000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/004000/pretrained_model
-  dd_6000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/006000/pretrained_model
-  dd_8000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/008000/pretrained_model
-  dd_ema_9995_4000: outputs/train/obstacle_reach_decision_diffuser_8000_ema_9995/checkpoints/004000/pretrained_model
-  dd_ema_9995_6000: outputs/train/obstacle_reach_decision_diffuser_8000_ema_9995/checkpoints/006000/pretrained_model
-  dd_ema_9995_8000: outputs/train/obstacle_reach_decision_diffuser_8000_ema_9995/checkpoints/008000/pretrained_model
+  dd_2000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/002000/pretrained_model --guidance_weight=1.2
+  dd_4000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/004000/pretrained_model --guidance_weight=1.2
+  dd_6000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/006000/pretrained_model --guidance_weight=1.2
+  dd_8000: outputs/train/obstacle_reach_decision_diffuser_8000/checkpoints/008000/pretrained_model --guidance_weight=1.2
+  dd_ema_9995_4000: outputs/train/obstacle_reach_decision_diffuser_8000_ema_9995/checkpoints/004000/pretrained_model --guidance_weight=1.2
+  dd_ema_9995_6000: outputs/train/obstacle_reach_decision_diffuser_8000_ema_9995/checkpoints/006000/pretrained_model --guidance_weight=1.2
+  dd_ema_9995_8000: outputs/train/obstacle_reach_decision_diffuser_8000_ema_9995/checkpoints/008000/pretrained_model --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -14,8 +14,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_chunk_2: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --n_action_steps=2
-  decision_diffuser_chunk_8: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --n_action_steps=8
+  decision_diffuser_chunk_2: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --n_action_steps=2 --guidance_weight=1.2
+  decision_diffuser_chunk_8: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --n_action_steps=8 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -9,7 +9,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_environment_gain_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --state_filter_environment_gain=0.1
+  dd_environment_gain_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --state_filter_environment_gain=0.1 --guidance_weight=1.2
 seeds: "2000000:2000150"
 perturbations:
   - none

@@ -8,10 +8,10 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_hold: outputs/train/obstacle_reach_decision_diffuser_hold_4000
+  dd_hold: outputs/train/obstacle_reach_decision_diffuser_hold_4000 --guidance_weight=1.2
   dd_hold_w4: outputs/train/obstacle_reach_decision_diffuser_hold_4000 --guidance_weight=4.0
-  dd_hold_replan_1: outputs/train/obstacle_reach_decision_diffuser_hold_4000 --n_action_steps=1
-  dd_hold_t1: outputs/train/obstacle_reach_decision_diffuser_hold_4000 --sampling_temperature=1.0
+  dd_hold_replan_1: outputs/train/obstacle_reach_decision_diffuser_hold_4000 --n_action_steps=1 --guidance_weight=1.2
+  dd_hold_t1: outputs/train/obstacle_reach_decision_diffuser_hold_4000 --sampling_temperature=1.0 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -13,9 +13,9 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5
-  decision_diffuser_filters_t1: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --num_candidates=8 --sampling_temperature=1.0 --feasibility.collision=true
-  decision_diffuser_filters_t1_margin: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --num_candidates=8 --sampling_temperature=1.0 --feasibility.collision=true --feasibility.collision_margin=0.01
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --guidance_weight=1.2
+  decision_diffuser_filters_t1: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --num_candidates=8 --sampling_temperature=1.0 --feasibility.collision=true --guidance_weight=1.2
+  decision_diffuser_filters_t1_margin: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --num_candidates=8 --sampling_temperature=1.0 --feasibility.collision=true --feasibility.collision_margin=0.01 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

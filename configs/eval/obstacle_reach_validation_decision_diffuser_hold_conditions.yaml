@@ -11,7 +11,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_conditions: outputs/train/obstacle_reach_decision_diffuser_hold_conditions_4000 --state_filter_gain=0.5
+  dd_conditions: outputs/train/obstacle_reach_decision_diffuser_hold_conditions_4000 --state_filter_gain=0.5 --guidance_weight=1.2
   dd_conditions_no_contact_x2: outputs/train/obstacle_reach_decision_diffuser_hold_conditions_4000 --state_filter_gain=0.5 --condition_weights=[1.2,2.4]
   dd_conditions_return_only: outputs/train/obstacle_reach_decision_diffuser_hold_conditions_4000 --state_filter_gain=0.5 --condition_weights=[1.2,0.0]
 seeds: validation

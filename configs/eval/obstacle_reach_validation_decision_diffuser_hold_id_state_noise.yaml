@@ -12,9 +12,9 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_state_noise: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=0.5
-  dd_state_noise_raw: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=1.0
-  dd_state_noise_0005: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_0005_4000 --state_filter_gain=0.5
+  dd_state_noise: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=0.5 --guidance_weight=1.2
+  dd_state_noise_raw: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000 --state_filter_gain=1.0 --guidance_weight=1.2
+  dd_state_noise_0005: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_0005_4000 --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

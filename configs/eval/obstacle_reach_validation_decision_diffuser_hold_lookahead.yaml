@@ -9,7 +9,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_hold_lookahead4: outputs/train/obstacle_reach_decision_diffuser_hold_lookahead4_4000
+  dd_hold_lookahead4: outputs/train/obstacle_reach_decision_diffuser_hold_lookahead4_4000 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

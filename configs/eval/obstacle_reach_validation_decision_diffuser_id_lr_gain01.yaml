@@ -8,7 +8,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_id_lr_filter_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.1
+  dd_id_lr_filter_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.1 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

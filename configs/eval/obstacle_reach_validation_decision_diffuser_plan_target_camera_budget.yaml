@@ -18,7 +18,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_camera_budget: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_camera_budget --state_filter_gain=0.5
+  decision_diffuser_camera_budget: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_camera_budget --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -9,8 +9,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_ranked_16: outputs/train/obstacle_reach_decision_diffuser_value_4000
-  decision_diffuser_ranked_16_filters: outputs/train/obstacle_reach_decision_diffuser_value_4000 --feasibility.collision=true
+  decision_diffuser_ranked_16: outputs/train/obstacle_reach_decision_diffuser_value_4000 --guidance_weight=1.2
+  decision_diffuser_ranked_16_filters: outputs/train/obstacle_reach_decision_diffuser_value_4000 --feasibility.collision=true --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

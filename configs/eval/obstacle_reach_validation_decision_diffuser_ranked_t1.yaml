@@ -8,7 +8,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser_ranked_16_t1: outputs/train/obstacle_reach_decision_diffuser_value_4000 --sampling_temperature=1.0
+  decision_diffuser_ranked_16_t1: outputs/train/obstacle_reach_decision_diffuser_value_4000 --sampling_temperature=1.0 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -10,11 +10,11 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_5_steps_t05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --sampling_temperature=0.5
-  dd_5_steps_t1: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --sampling_temperature=1.0
-  dd_10_steps_t05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=10 --sampling_temperature=0.5
-  dd_10_steps_t1: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=10 --sampling_temperature=1.0
-  dd_20_steps_t05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=20 --sampling_temperature=0.5
+  dd_5_steps_t05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --sampling_temperature=0.5 --guidance_weight=1.2
+  dd_5_steps_t1: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --sampling_temperature=1.0 --guidance_weight=1.2
+  dd_10_steps_t05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=10 --sampling_temperature=0.5 --guidance_weight=1.2
+  dd_10_steps_t1: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=10 --sampling_temperature=1.0 --guidance_weight=1.2
+  dd_20_steps_t05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=20 --sampling_temperature=0.5 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -11,12 +11,12 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_replan_8: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5
-  dd_replan_4: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=4
-  dd_replan_2: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2
-  dd_replan_1: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=1
-  dd_conditions: outputs/train/obstacle_reach_decision_diffuser_conditions_4000
-  dd_pair_id: outputs/train/obstacle_reach_decision_diffuser_pair_id_4000
+  dd_replan_8: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --guidance_weight=1.2
+  dd_replan_4: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=4 --guidance_weight=1.2
+  dd_replan_2: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --guidance_weight=1.2
+  dd_replan_1: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=1 --guidance_weight=1.2
+  dd_conditions: outputs/train/obstacle_reach_decision_diffuser_conditions_4000 --guidance_weight=1.2
+  dd_pair_id: outputs/train/obstacle_reach_decision_diffuser_pair_id_4000 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -10,9 +10,9 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_velocity_05_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --state_filter_velocity_gain=0.1
-  dd_velocity_05_02: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --state_filter_velocity_gain=0.2
-  dd_velocity_04_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.4 --state_filter_velocity_gain=0.1
+  dd_velocity_05_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --state_filter_velocity_gain=0.1 --guidance_weight=1.2
+  dd_velocity_05_02: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --state_filter_velocity_gain=0.2 --guidance_weight=1.2
+  dd_velocity_04_01: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.4 --state_filter_velocity_gain=0.1 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

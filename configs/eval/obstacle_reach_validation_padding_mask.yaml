@@ -12,7 +12,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --guidance_weight=1.2
   decision_diffuser_w4: outputs/train/obstacle_reach_decision_diffuser_4000 --guidance_weight=4
   diffuser: outputs/train/obstacle_reach_diffuser_4000
 seeds: validation

@@ -11,8 +11,8 @@ env:
 policies:
   diffuser: outputs/train/obstacle_reach_diffuser_4000
   diffuser_filtered_05: outputs/train/obstacle_reach_diffuser_4000 --state_filter_gain=0.5
-  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2
-  decision_diffuser_filtered_05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --state_filter_gain=0.5
+  decision_diffuser: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --guidance_weight=1.2
+  decision_diffuser_filtered_05: outputs/train/obstacle_reach_decision_diffuser_4000 --num_inference_steps=5 --n_action_steps=2 --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: validation
 perturbations:
   - none

@@ -9,9 +9,9 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_gain_025: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25
-  dd_gain_035: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.35
-  dd_gain_05: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5
+  dd_gain_025: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.25 --guidance_weight=1.2
+  dd_gain_035: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.35 --guidance_weight=1.2
+  dd_gain_05: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: "2000050:2000150"
 perturbations:
   - none

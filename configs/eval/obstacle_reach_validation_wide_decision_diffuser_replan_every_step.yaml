@@ -10,7 +10,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_replan_every_step: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --n_action_steps=1
+  dd_replan_every_step: outputs/train/obstacle_reach_decision_diffuser_hold_id_lr_4000 --state_filter_gain=0.5 --n_action_steps=1 --guidance_weight=1.2
 seeds: "2000000:2000150"
 perturbations:
   - none

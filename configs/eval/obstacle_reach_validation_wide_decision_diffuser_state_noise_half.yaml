@@ -12,7 +12,7 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  dd_state_noise_half: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_half_4000 --state_filter_gain=0.5
+  dd_state_noise_half: outputs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_half_4000 --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: "2000000:2000150"
 perturbations:
   - none

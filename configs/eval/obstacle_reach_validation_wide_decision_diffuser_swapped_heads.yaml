@@ -13,8 +13,8 @@ env:
   task: ObstacleReach
   obs_type: state
 policies:
-  default_planner_state_noise_head: outputs/ablation/dd_default_planner_state_noise_head --state_filter_gain=0.5
-  state_noise_planner_default_head: outputs/ablation/dd_state_noise_planner_default_head --state_filter_gain=0.5
+  default_planner_state_noise_head: outputs/ablation/dd_default_planner_state_noise_head --state_filter_gain=0.5 --guidance_weight=1.2
+  state_noise_planner_default_head: outputs/ablation/dd_state_noise_planner_default_head --state_filter_gain=0.5 --guidance_weight=1.2
 seeds: "2000000:2000150"
 perturbations:
   - none

@@ -241,7 +241,7 @@ def _settings_section(rows: dict) -> list[str]:
     lines = [
         "\n## Settings that ran\n",
         "Per row, read from the policy as built: the checkpoint's config with the row's flags, the perturbation's "
-        "overrides and any value the policy chose when made (Decision Diffuser's unset n_action_steps).\n",
+        "overrides and any value the policy chose when made (Decision Diffuser's unset n_action_steps and guidance_weight).\n",
         "| policy | perturbation | settings |\n|---|---|---|",
     ]
     for r in with_settings:

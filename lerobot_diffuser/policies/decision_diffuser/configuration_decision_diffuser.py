@@ -12,6 +12,10 @@ from lerobot_diffuser.policies.common.configuration_planner import (
 # validation panel, 8 steps per plan on both camera tasks' validation panels (docs/RESULTS.md).
 STATE_N_ACTION_STEPS = 2
 CAMERA_N_ACTION_STEPS = 8
+# guidance_weight when none is given: 3.0 met its rule on the state-based validation panel over two
+# trainings (fewer collisions, as many successes); the camera policies keep 1.2 (docs/RESULTS.md).
+STATE_GUIDANCE_WEIGHT = 3.0
+CAMERA_GUIDANCE_WEIGHT = 1.2
 
 
 @PreTrainedConfig.register_subclass("decision_diffuser")
@@ -46,7 +50,10 @@ class DecisionDiffuserConfig(PlannerConfig):
         condition_dropout: probability of dropping the return condition in training, which teaches
             the unconditional model used by classifier-free guidance (paper: 0.25).
         guidance_weight: classifier-free guidance weight w, out = out_u + w (out_c - out_u) on the U-Net's
-            output (noise or clean states) (default 1.2).
+            output (noise or clean states). Unset, it is chosen when the policy is made, as
+            `n_action_steps` is: 3.0 without cameras (on the state-based validation panel it cut the
+            collisions over two trainings and kept the successes), 1.2 with cameras (the weight
+            every camera result was measured at); the checkpoint records the value.
         sampling_temperature: scales the initial and injected noise (paper: 0.5).
         ddim_eta / num_inference_steps: DD's own defaults 1.0 and 5 (Diffuser's: 0 and 10). The
             paper's low temperature scales DDPM's noise at every step; with eta = 0 DDIM injects
@@ -137,8 +144,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     target_return: float = 1.0
     # Probability of dropping the return condition in training, which teaches the unconditional model for guidance (paper: 0.25).
     condition_dropout: float = 0.25
-    # Classifier-free guidance weight w: eps = eps_u + w (eps_c - eps_u); 1.0 = no guidance, one U-Net pass per step.
-    guidance_weight: float = 1.2
+    # Classifier-free guidance weight w: eps = eps_u + w (eps_c - eps_u); 1.0 = no guidance, one U-Net pass per step; null = chosen from the features when the policy is made: 3.0 without cameras (chosen on the state-based validation panel over two trainings), 1.2 with cameras (docs/RESULTS.md); the checkpoint records the value (default null).
+    guidance_weight: float | None = None
     # Width of the return embedding.
     return_embed_dim: int = 64
     # Labels the plan is conditioned on together, each with its own embedding and independent dropout, composed at sampling as eps_u + sum_i w_i (eps_i - eps_u) (Ajay et al. sec. 3.3), e.g. [observation.episode_success, observation.episode_no_contact]; None = return_key alone (default None).
@@ -247,9 +254,16 @@ class DecisionDiffuserConfig(PlannerConfig):
     def weights(self) -> list[float]:
         return list(self.condition_weights) if self.condition_weights else [self.guidance_weight] * len(self.condition_keys)
 
-    def resolve_n_action_steps(self) -> None:
-        """`n_action_steps` None -> 2 without cameras, 8 with (capped at horizon - lookahead), once the
-        features are known; the checkpoint then records the number that ran."""
+    def resolve_sampling_defaults(self) -> None:
+        """The sampling settings left unset, chosen once the features are known (the checkpoint then
+        records the values that ran): `n_action_steps` 2 without cameras, 8 with (capped at
+        horizon - lookahead); `guidance_weight` 3.0 without cameras, 1.2 with."""
+        if self.guidance_weight is None:
+            self.guidance_weight = CAMERA_GUIDANCE_WEIGHT if self.image_features else STATE_GUIDANCE_WEIGHT
+            logging.info(
+                "decision_diffuser: guidance_weight=%s (%s; pass --policy.guidance_weight=W to choose)",
+                self.guidance_weight, "cameras" if self.image_features else "no camera",
+            )
         if self.n_action_steps is None:
             chosen = CAMERA_N_ACTION_STEPS if self.image_features else STATE_N_ACTION_STEPS
             self.n_action_steps = min(chosen, self.horizon - self.inverse_dynamics_lookahead)
@@ -260,7 +274,7 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     def validate_features(self) -> None:
         super().validate_features()
-        self.resolve_n_action_steps()
+        self.resolve_sampling_defaults()
         if self.train_value:
             self.check_value_feature(required=True)
         if self.num_candidates is None:  # the shared field allows None for Diffuser's value-head default
