@@ -39,6 +39,11 @@ def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, 
     if policy_type == "decision_diffuser":  # the checkpoint knows what its target_return means
         assert config["return_spec"]["type"] == "dataset"
         assert config["return_normalisation"]["range"] == [0.0, 1.0]
+        # The settings chosen from the features when the policy was made are the ones recorded.
+        chosen = (config["guidance_weight"], config["inverse_dynamics_state_noise"], config["inverse_dynamics_state_noise_units"])
+        assert chosen == ((3.0, 0.03, "range") if dataset_fixture == "pusht_state_dataset" else (1.2, 0.0, "range"))
+        train_config = json.loads((checkpoint / "train_config.json").read_text())["policy"]
+        assert (train_config["guidance_weight"], train_config["inverse_dynamics_state_noise"]) == chosen[:2]
 
     # --resume=true continues from the saved step to the new --steps.
     before = load_file(checkpoint / "model.safetensors")
