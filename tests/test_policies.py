@@ -198,40 +198,6 @@ def test_decision_diffusers_default_guidance_is_3_without_cameras_and_1_2_with(d
     assert DecisionDiffuserPolicy.from_pretrained(tmp_path).config.guidance_weight == expected
 
 
-@pytest.mark.parametrize(
-    ("dataset", "overrides", "expected"),
-    [
-        ("pusht_state_dataset", {}, (0.03, "range")),  # no camera: the noise chosen on the state-based validation panel
-        ("pusht_image_dataset", {}, (0.0, "range")),  # cameras: a clean head
-        ("pusht_state_dataset", {"inverse_dynamics_state_noise": 0.01}, (0.01, "state")),  # a noise given: state units, as before
-        ("pusht_state_dataset", {"inverse_dynamics_state_noise": 0.0}, (0.0, "state")),
-        ("pusht_image_dataset", {"inverse_dynamics_state_noise_units": "range"}, (0.0, "range")),
-    ],
-)
-def test_decision_diffusers_default_head_noise_is_3_percent_of_each_range_without_cameras_and_none_with(
-    dataset, overrides, expected, request, tmp_path
-):
-    config = DecisionDiffuserConfig()  # what `lerobot-train --policy.type=decision_diffuser` gets
-    assert (config.inverse_dynamics_state_noise, config.inverse_dynamics_state_noise_units) == (None, None)
-    policy, *_ = policy_and_batch("decision_diffuser", request.getfixturevalue(dataset), **{
-        "inverse_dynamics_state_noise": None, "inverse_dynamics_state_noise_units": None, **overrides})
-    resolved = (policy.config.inverse_dynamics_state_noise, policy.config.inverse_dynamics_state_noise_units)
-    assert resolved == expected
-    std = policy._state_noise_std()
-    if expected[0] == 0:
-        assert std is None  # no noise: the head trains on the data's states
-    else:
-        assert std is not None and (std >= 0).all() and (std > 0).any()
-    policy.save_pretrained(tmp_path)  # the checkpoint says what the head was trained with
-    reloaded = DecisionDiffuserPolicy.from_pretrained(tmp_path).config
-    assert (reloaded.inverse_dynamics_state_noise, reloaded.inverse_dynamics_state_noise_units) == expected
-
-
-def test_state_units_without_a_noise_are_refused_with_the_fix():
-    with pytest.raises(ValueError, match="inverse_dynamics_state_noise=STD"):
-        make_config("decision_diffuser", inverse_dynamics_state_noise_units="state")
-
-
 def test_the_chunk_length_does_not_enter_training(pusht_image_dataset):
     """n_action_steps is a sampling setting: a checkpoint trained at one chunk length is the one
     trained at another, so a chunk length measured on one checkpoint is measured for its training."""

@@ -16,11 +16,6 @@ CAMERA_N_ACTION_STEPS = 8
 # trainings (fewer collisions, as many successes); the camera policies keep 1.2 (docs/RESULTS.md).
 STATE_GUIDANCE_WEIGHT = 3.0
 CAMERA_GUIDANCE_WEIGHT = 1.2
-# The inverse-dynamics head's training noise when none is given: 0.03 of each state dimension's range met
-# its rule on the state-based validation panel over two trainings; from the cameras a noisy head lost
-# success everywhere, so none there (docs/RESULTS.md).
-STATE_HEAD_NOISE = 0.03
-STATE_HEAD_NOISE_UNITS = "range"
 
 
 @PreTrainedConfig.register_subclass("decision_diffuser")
@@ -89,17 +84,12 @@ class DecisionDiffuserConfig(PlannerConfig):
             observed state, as Ajay et al.).
         inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
             (default 0), so the head stays sensible on a planned next state as rough as the planner's.
-        inverse_dynamics_state_noise: Gaussian noise on s_t and on the states of the head's observation
-            embedding, one draw for both, so it acts sensibly from a state estimate that is off by as
-            much. Unset, it is chosen when the policy is made: 0.03 of each state dimension's range
-            without cameras (on the state-based validation panel over two trainings it cut the
-            collisions by more than half and kept the successes, clean and under 1 cm of observation
-            noise), none with cameras (there a noisy head wandered out of the data and lost success);
-            the checkpoint records the value and its units.
+        inverse_dynamics_state_noise: Gaussian noise in the state's own units (metres for robosuite's
+            positions) on s_t and on the states of the head's observation embedding, one draw for both
+            (default 0), so it acts sensibly from a state estimate that is off by as much.
         inverse_dynamics_state_noise_units: what `inverse_dynamics_state_noise` is measured in: "state"
-            (the state's own units, metres for robosuite's positions) or "range" (a fraction of each
-            dimension's range in the training data, the same for any units: 0.025 is 1 cm on a 40 cm
-            range). Unset: "state" for a noise given, "range" for the chosen one.
+            (the state's own units, default) or "range" (a fraction of each dimension's range in the
+            training data, the same for any units: 0.025 is 1 cm on a 40 cm range).
         inverse_dynamics_state_noise_fraction: the share of training windows whose head input carries
             that noise, drawn per window (default 1.0: every one); the others keep the data's states, so
             the head also sees the exact current state a clean estimate is close to.
@@ -181,10 +171,10 @@ class DecisionDiffuserConfig(PlannerConfig):
     open_loop_actions: bool = False
     # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
     inverse_dynamics_next_state_noise: float = 0.0
-    # Std of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), in inverse_dynamics_state_noise_units, so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none; null = chosen from the features when the policy is made: 0.03 of each dimension's range without cameras (chosen on the state-based validation panel over two trainings), 0 with cameras (docs/RESULTS.md); the checkpoint records it (default null).
-    inverse_dynamics_state_noise: float | None = None
-    # Units of inverse_dynamics_state_noise: "state" (the state's own units, metres for robosuite positions, as the obs_noise perturbation) or "range" (a fraction of each state dimension's min-max range in the training data, whatever its units); null = "state" for a noise given, "range" for the chosen one (default null).
-    inverse_dynamics_state_noise_units: str | None = None
+    # Std, in the state's own units (metres for robosuite positions, as the obs_noise perturbation), of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none (default 0).
+    inverse_dynamics_state_noise: float = 0.0
+    # Units of inverse_dynamics_state_noise: "state" (the state's own units) or "range" (a fraction of each state dimension's min-max range in the training data, whatever its units) (default "state").
+    inverse_dynamics_state_noise_units: str = "state"
     # Share of training windows, drawn per window, whose inverse-dynamics input carries inverse_dynamics_state_noise; the others keep the data's states (default 1.0: every window).
     inverse_dynamics_state_noise_fraction: float = 1.0
 
@@ -222,20 +212,13 @@ class DecisionDiffuserConfig(PlannerConfig):
                 "--policy.inverse_dynamics_lr=0.001 (the default), or null to train the head at optimizer_lr."
             )
         for name in ("inverse_dynamics_next_state_noise", "inverse_dynamics_state_noise"):
-            if getattr(self, name) is not None and getattr(self, name) < 0:
+            if getattr(self, name) < 0:
                 raise ValueError(f"`{name}` must be >= 0 (a std), got {getattr(self, name)}; pass e.g. --policy.{name}=0.01, or 0 for none.")
-        if self.inverse_dynamics_state_noise_units not in (None, "state", "range"):
+        if self.inverse_dynamics_state_noise_units not in ("state", "range"):
             raise ValueError(
                 f"`inverse_dynamics_state_noise_units` must be \"state\" or \"range\", got "
                 f"{self.inverse_dynamics_state_noise_units!r}; pass --policy.inverse_dynamics_state_noise_units=range "
-                "for a fraction of each dimension's range in the data, or state for the state's own units (unset: "
-                "state for a noise given, range for the chosen one)."
-            )
-        if self.inverse_dynamics_state_noise is None and self.inverse_dynamics_state_noise_units == "state":
-            raise ValueError(
-                "--policy.inverse_dynamics_state_noise_units=state needs a noise in the state's units: pass "
-                "--policy.inverse_dynamics_state_noise=STD as well (e.g. 0.01 for 1 cm on positions in metres), or "
-                "leave both unset for the noise chosen from the features (0.03 of each range without cameras)."
+                "for a fraction of each dimension's range in the data, or state (the default) for the state's own units."
             )
         if not 0.0 < self.inverse_dynamics_state_noise_fraction <= 1.0:
             raise ValueError(
@@ -274,20 +257,7 @@ class DecisionDiffuserConfig(PlannerConfig):
     def resolve_sampling_defaults(self) -> None:
         """The sampling settings left unset, chosen once the features are known (the checkpoint then
         records the values that ran): `n_action_steps` 2 without cameras, 8 with (capped at
-        horizon - lookahead); `guidance_weight` 3.0 without cameras, 1.2 with; the head's
-        `inverse_dynamics_state_noise` 0.03 of each range without cameras, none with (a training setting:
-        resolved before the first step, so the checkpoint says what the head was trained with)."""
-        if self.inverse_dynamics_state_noise is None:
-            cameras = bool(self.image_features)
-            self.inverse_dynamics_state_noise = 0.0 if cameras else STATE_HEAD_NOISE
-            self.inverse_dynamics_state_noise_units = self.inverse_dynamics_state_noise_units or STATE_HEAD_NOISE_UNITS
-            logging.info(
-                "decision_diffuser: inverse_dynamics_state_noise=%s (%s units; %s; pass "
-                "--policy.inverse_dynamics_state_noise=STD to choose)", self.inverse_dynamics_state_noise,
-                self.inverse_dynamics_state_noise_units, "cameras" if cameras else "no camera",
-            )
-        elif self.inverse_dynamics_state_noise_units is None:
-            self.inverse_dynamics_state_noise_units = "state"  # what a noise meant before the units existed
+        horizon - lookahead); `guidance_weight` 3.0 without cameras, 1.2 with."""
         if self.guidance_weight is None:
             self.guidance_weight = CAMERA_GUIDANCE_WEIGHT if self.image_features else STATE_GUIDANCE_WEIGHT
             logging.info(
