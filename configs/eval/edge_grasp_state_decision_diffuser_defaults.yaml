@@ -1,6 +1,9 @@
 # EdgeGrasp, state-based: Decision Diffuser at this release's defaults beside the defaults before it, on the
 # test panel, run once after edge_grasp_state_validation_decision_diffuser_defaults.yaml and choosing nothing
 # (its header says what was trained).
+# After the validation run: the head's noise missed this rule (51 successes of 100 against 86) and was withdrawn
+# as a default, so the first training config now pins the 0.03 of each range it trained with; `dd_defaults` names
+# the defaults as they stood when it ran (docs/RESULTS.md, "Do the state-only choices carry to a second task?").
 #   lerobot-diffuser-eval --config_path=configs/eval/edge_grasp_state_decision_diffuser_defaults.yaml --workers=2
 env:
   type: robosuite

@@ -12,6 +12,9 @@
 # succeed in at least as many of the 100 episodes as the earlier defaults and collide in no more; otherwise the
 # README says they are ObstacleReach's choice, with this task's numbers. One training each (ObstacleReach's
 # choices used two).
+# After the validation run: the head's noise missed this rule (51 successes of 100 against 86) and was withdrawn
+# as a default, so the first training config now pins the 0.03 of each range it trained with; `dd_defaults` names
+# the defaults as they stood when it ran (docs/RESULTS.md, "Do the state-only choices carry to a second task?").
 #   lerobot-train --config_path=configs/train/edge_grasp_state_decision_diffuser_hold_4000.json
 #   lerobot-train --config_path=configs/train/edge_grasp_state_decision_diffuser_hold_data_states_4000.json
 #   lerobot-diffuser-eval --config_path=configs/eval/edge_grasp_state_validation_decision_diffuser_defaults.yaml --workers=2
