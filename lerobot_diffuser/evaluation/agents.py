@@ -178,7 +178,7 @@ class LeRobotAgent:
         self.has_camera = bool(config.image_features)
         self.config_fields = {f.name for f in dataclasses.fields(config)}
         self.sampling = sampling_settings(self.policy)
-        # As built: a policy may resolve it when made (Decision Diffuser's unset n_action_steps).
+        # As built: a policy may resolve it when made (Decision Diffuser's unset n_action_steps and guidance_weight).
         self.n_action_steps = self.sampling.get("n_action_steps")
         feasibility = getattr(config, "feasibility", None)
         self.uses_collision_scene = bool(feasibility is not None and feasibility.collision and not feasibility.collision_mjcf)
@@ -218,7 +218,7 @@ class LeRobotAgent:
 
 
 # The settings a row samples with, read from the built policy: after the checkpoint, the row's flags, the
-# perturbation's overrides and whatever the policy resolves when made (Decision Diffuser's unset n_action_steps).
+# perturbation's overrides and whatever the policy resolves when made (Decision Diffuser's unset n_action_steps and guidance_weight).
 SAMPLING_FIELDS = ("horizon", "n_action_steps", "num_inference_steps", "num_candidates", "sampling_temperature",
                    "guidance_weight", "target_return", "conditions", "condition_targets", "condition_weights",
                    "state_filter_gain", "open_loop_actions", "warm_start")
