@@ -46,6 +46,8 @@ def rows(args) -> dict[str, tuple[str, str]]:
         "diffuser, 16 ranked + all filters, cold": (args.diffuser, f"--num_candidates=16 --warm_start=false {ALL_FILTERS}"),
         "diffuser, 16 ranked + all filters, warm start (default)": (
             args.diffuser, f"--num_candidates=16 --warm_start=true {ALL_FILTERS}"),
+        "diffuser, 16 ranked + all filters, warm start at 3 steps (--warm_start_timestep=29)": (
+            args.diffuser, f"--num_candidates=16 --warm_start=true --warm_start_timestep=29 {ALL_FILTERS}"),
         "diffuser default, eager networks (--frozen_inference=false)": (
             args.diffuser, f"--num_candidates=16 --warm_start=true --frozen_inference=false {ALL_FILTERS}"),
         "decision_diffuser, 20 steps (former default)": (args.decision_diffuser, "--num_inference_steps=20"),

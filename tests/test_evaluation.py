@@ -188,7 +188,7 @@ def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):
 
 def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint, tmp_path):
     out = tmp_path / "rows"
-    run_cli("lerobot-diffuser-eval", *ENV, f"--policies={{one: {reach_checkpoint}, five: '{reach_checkpoint} --num_candidates=5'}}",
+    run_cli("lerobot-diffuser-eval", *ENV, f"--policies={{one: {reach_checkpoint}, five: '{reach_checkpoint} --num_candidates=5 --warm_start_timestep=29'}}",
             "--seeds=[5]", "--max_steps=8", "--perturbations=[none, n_action_steps=2]", f"--output_dir={out}")
     steps = pd.read_parquet(out / "episodes.parquet")
     planned = steps[steps["n_candidates"] > 0]
@@ -201,9 +201,12 @@ def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint
     assert ran == {"one|none": (3, 4, 8), "one|n_action_steps=2": (3, 2, 8),
                    "five|none": (5, 4, 8), "five|n_action_steps=2": (5, 2, 8)}
     assert rows["one|none"]["settings"]["num_inference_steps"] == 10  # the default, resolved where the config says none
+    # Diffuser's unset warm_start, resolved (on at 10 DDIM steps), and the timestep each row re-noises to.
+    assert {key: (row["settings"]["warm_start"], row["settings"]["warm_start_timestep"]) for key, row in rows.items()} == {
+        "one|none": (True, 39), "one|n_action_steps=2": (True, 39), "five|none": (True, 29), "five|n_action_steps=2": (True, 29)}
     report = (out / "report.md").read_text().split("## Settings that ran")[1]
     assert "| five | n_action_steps=2 | horizon 8, n_action_steps 2, num_inference_steps 10, num_candidates 5," in report
-    assert json.loads((out / "config.json").read_text())["checkpoints"]["five"]["overrides"] == ["--num_candidates=5"]
+    assert json.loads((out / "config.json").read_text())["checkpoints"]["five"]["overrides"] == ["--num_candidates=5", "--warm_start_timestep=29"]
 
     bad = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",
                           "--seeds=[5]", f"--output_dir={tmp_path / 'bad'}"], capture_output=True, text=True)

@@ -218,10 +218,11 @@ class LeRobotAgent:
 
 
 # The settings a row samples with, read from the built policy: after the checkpoint, the row's flags, the
-# perturbation's overrides and whatever the policy resolves when made (Decision Diffuser's unset n_action_steps and guidance_weight).
+# perturbation's overrides and whatever the policy resolves when made (Decision Diffuser's unset n_action_steps and guidance_weight,
+# a planner's unset warm_start; the timestep a warm start re-noises to only where it warm-starts).
 SAMPLING_FIELDS = ("horizon", "n_action_steps", "num_inference_steps", "num_candidates", "sampling_temperature",
                    "guidance_weight", "target_return", "conditions", "condition_targets", "condition_weights",
-                   "state_filter_gain", "open_loop_actions", "warm_start")
+                   "state_filter_gain", "open_loop_actions", "warm_start", "warm_start_timestep")
 
 
 def sampling_settings(policy) -> dict:
@@ -232,6 +233,10 @@ def sampling_settings(policy) -> dict:
         value = getattr(config, name, None)
         if value is not None:
             settings[name] = list(value) if isinstance(value, tuple) else value
+    if hasattr(config, "warm_start_enabled"):  # ours: warm_start None = on wherever the schedule allows it
+        settings["warm_start"] = bool(config.warm_start_enabled)
+        if settings["warm_start"]:
+            settings["warm_start_timestep"] = config.warm_start_timestep
     model = getattr(policy, "diffusion", None)  # LeRobot's Diffusion Policy resolves None steps in its model
     if model is not None and getattr(model, "num_inference_steps", None) is not None:
         settings["num_inference_steps"] = int(model.num_inference_steps)
