@@ -222,7 +222,7 @@ class LeRobotAgent:
 # a planner's unset warm_start; the timestep a warm start re-noises to only where it warm-starts).
 SAMPLING_FIELDS = ("horizon", "n_action_steps", "num_inference_steps", "num_candidates", "sampling_temperature",
                    "guidance_weight", "target_return", "conditions", "condition_targets", "condition_weights",
-                   "state_filter_gain", "open_loop_actions", "warm_start", "warm_start_timestep")
+                   "state_filter_gain", "open_loop_actions")
 
 
 def sampling_settings(policy) -> dict:
@@ -233,7 +233,7 @@ def sampling_settings(policy) -> dict:
         value = getattr(config, name, None)
         if value is not None:
             settings[name] = list(value) if isinstance(value, tuple) else value
-    if hasattr(config, "warm_start_enabled"):  # ours: warm_start None = on wherever the schedule allows it
+    if hasattr(config, "warm_start_enabled"):  # ours: warm_start resolved (None = on wherever the schedule allows it)
         settings["warm_start"] = bool(config.warm_start_enabled)
         if settings["warm_start"]:
             settings["warm_start_timestep"] = config.warm_start_timestep
