@@ -14,16 +14,16 @@ tensors. Upstream LeRobot (after 0.6.1) caches such a view itself (PR 2895): dro
 pin moves.
 
 Scope: `install()` wraps `DatasetReader.__init__`; a reader whose delta timestamps were made for
-one of our planners (`training_windows.PlannerWindows`) gets the one-column query as an attribute
-of that reader alone. Every other reader, Diffusion Policy's included, keeps LeRobot's method,
-unless `LEROBOT_DIFFUSER_FAST_QUERIES=1` is set (the documented opt-in: the same samples, about
+one of our planners (`training_windows.PlannerWindows`) becomes a `OneColumnReader`, a module-level
+subclass with the one-column query (a class pickle finds again by name, so the reader survives the
+spawned DataLoader workers of `lerobot-train`; a method bound to the instance did not). Every other
+reader, Diffusion Policy's included, keeps LeRobot's method, unless `LEROBOT_DIFFUSER_FAST_QUERIES=1` is set (the documented opt-in: the same samples, about
 10x faster loading for any policy). A query the fast path cannot answer falls back to LeRobot's,
 with one warning naming why; `QUERY_COUNTS` says which path ran (the tests assert it).
 """
 
 import logging
 import os
-import types
 
 import torch
 
@@ -43,21 +43,21 @@ def opted_in() -> bool:
     return os.environ.get(OPT_IN, "").strip().lower() in ("1", "true", "yes")
 
 
-def _one_column_query(self, query_indices: dict[str, list[int]]) -> dict:
+def _one_column_query(reader, query_indices: dict[str, list[int]]) -> dict:
     """LeRobot's `DatasetReader._query_hf_dataset` over cached one-column views."""
-    hf_dataset = self.hf_dataset
-    cached = self.__dict__.get(_VIEWS)
+    hf_dataset = reader.hf_dataset
+    cached = reader.__dict__.get(_VIEWS)
     if cached is None or cached[0] is not hf_dataset:
         cached = (hf_dataset, {})
-        self.__dict__[_VIEWS] = cached
+        reader.__dict__[_VIEWS] = cached
     views = cached[1]
     try:
         result = {}
         for key, q_idx in query_indices.items():
-            if key in self._meta.video_keys:
+            if key in reader._meta.video_keys:
                 continue
             relative_indices = (
-                q_idx if self._absolute_to_relative_idx is None else [self._absolute_to_relative_idx[i] for i in q_idx]
+                q_idx if reader._absolute_to_relative_idx is None else [reader._absolute_to_relative_idx[i] for i in q_idx]
             )
             view = views.get(key)
             if view is None:
@@ -70,15 +70,32 @@ def _one_column_query(self, query_indices: dict[str, list[int]]) -> dict:
                 "instead (the same samples, slower).", type(error).__name__, error,
             )
         QUERY_COUNTS["fallback"] += 1
-        return _lerobot_query_hf_dataset(self, query_indices)
+        return _lerobot_query_hf_dataset(reader, query_indices)
     QUERY_COUNTS["one_column"] += 1
     return result
 
 
+if DatasetReader is not None:
+
+    class OneColumnReader(DatasetReader):
+        """LeRobot's reader with the one-column query. A module-level class, so that a reader survives
+        pickling into the spawned processes of lerobot-train's DataLoader workers (default
+        `--num_workers=4`, `--dataloader_multiprocessing_context=spawn`): pickle stores the class by
+        name, where a method bound to one instance cannot be found again."""
+
+        def _query_hf_dataset(self, query_indices: dict[str, list[int]]) -> dict:
+            return _one_column_query(self, query_indices)
+
+        def __getstate__(self) -> dict:
+            state = dict(self.__dict__)
+            state.pop(_VIEWS, None)  # views of this process's Arrow table; a worker builds its own
+            return state
+
+
 def _reader_init(self, *args, **kwargs):
     _lerobot_reader_init(self, *args, **kwargs)
-    if isinstance(kwargs.get("delta_timestamps"), PlannerWindows) or opted_in():
-        self._query_hf_dataset = types.MethodType(_one_column_query, self)
+    if type(self) is DatasetReader and (isinstance(kwargs.get("delta_timestamps"), PlannerWindows) or opted_in()):
+        self.__class__ = OneColumnReader
 
 
 _lerobot_query_hf_dataset = getattr(DatasetReader, "_query_hf_dataset", None)

@@ -115,6 +115,14 @@ class PlannerConfig(DiffusionConfig):
                 "or fewer --policy.down_dims."
             )
         super().__post_init__()
+        if self.compile_model:
+            # Inherited from DiffusionConfig, where it torch.compiles the U-Net; accepting it here and
+            # training uncompiled would be a run that succeeds on something else than was asked.
+            raise ValueError(
+                f"--policy.compile_model=true is not supported by {self.type}: it does not torch.compile its "
+                "networks (on the CPU it plans through frozen TorchScript graphs, --policy.frozen_inference). "
+                "Pass --policy.compile_model=false (the default)."
+            )
         if self.n_action_steps is not None and self.n_action_steps > self.horizon:
             raise ValueError(
                 f"`n_action_steps` ({self.n_action_steps}) must be <= `horizon` ({self.horizon}): the planner "

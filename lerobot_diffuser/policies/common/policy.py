@@ -371,9 +371,27 @@ class PlannerPolicy(PreTrainedPolicy):
             score_disagreement=score_disagreement(scores),
         )
 
+    def check_camera_shapes(self, batch: dict[str, Tensor]) -> None:
+        """A camera frame of another size than the training data's is refused, naming both, unless
+        `resize_shape` is set (LeRobot's encoder then resizes every frame to it, in training and here):
+        without it, a bigger frame would be center-cropped or pooled over another feature map, and
+        the plan would run on features the network never saw."""
+        if self.config.resize_shape is not None:
+            return
+        for key, feature in self.config.image_features.items():
+            if key in batch and tuple(batch[key].shape[-3:]) != tuple(feature.shape):
+                trained = "x".join(map(str, feature.shape[-2:]))
+                raise PolicyFeatureError(
+                    f"camera `{key}` gives {'x'.join(map(str, batch[key].shape[-2:]))} frames (H x W), but this "
+                    f"{self.config.type} checkpoint was trained on {trained} (C x H x W {tuple(feature.shape)}); "
+                    f"pass --policy.resize_shape=[{feature.shape[-2]},{feature.shape[-1]}] to resize each frame "
+                    f"to the trained size, or set the camera to {trained}."
+                )
+
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
         """The chunk of `n_action_steps` (normalised) actions that the chosen plan executes."""
+        self.check_camera_shapes(batch)
         self.plan(batch, generator=kwargs.get("generator"), noise=kwargs.get("noise"))
         return self._executed_normalised
 
@@ -381,6 +399,7 @@ class PlannerPolicy(PreTrainedPolicy):
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
         """One action per call; replans every `n_action_steps` calls (receding horizon)."""
         batch = {key: value for key, value in batch.items() if key != ACTION}
+        self.check_camera_shapes(batch)
         self._queues = populate_queues(self._queues, batch)
         self._track_state()
         if len(self._queues[ACTION]) == 0:
