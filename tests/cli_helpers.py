@@ -47,7 +47,7 @@ def train_args(
         "--policy.device=cpu",
         f"--steps={steps}",
         "--batch_size=4",
-        "--num_workers=0",
+        "--num_workers=0",  # fast; LeRobot's default workers: tests/test_lerobot_defaults.py
         f"--save_freq={steps}",
         "--log_freq=1",
         "--wandb.enable=false",
