@@ -1,16 +1,23 @@
-"""benchmarks/encoder_target_probe.py: whether a camera planner's embedding holds a label."""
+"""experiments/2026-12-20-camera-target-reading/encoder_target_probe.py: whether a camera planner's embedding holds a label."""
 
+import importlib.util
 from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
-from cli_helpers import load_benchmark
 from policy_helpers import policy_and_batch
 
 
+SCRIPT = Path(__file__).resolve().parents[1] / "experiments" / "2026-12-20-camera-target-reading" / "encoder_target_probe.py"
+
+
 def load_script():
-    return load_benchmark("encoder_target_probe")
+    """Import the experiment's script (not a package) from its file."""
+    spec = importlib.util.spec_from_file_location("encoder_target_probe", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def test_the_probe_scores_a_readable_label_near_one_and_an_absent_one_near_zero():

@@ -1,16 +1,24 @@
-"""benchmarks/plan_target_error.py: where a row's plans end against where the target is."""
+"""experiments/2026-12-20-camera-target-reading/plan_target_error.py: where a row's plans end against where the target is."""
 
+import importlib.util
 import json
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-from cli_helpers import load_benchmark, run_cli
+from cli_helpers import run_cli
+
+
+SCRIPT = Path(__file__).resolve().parents[1] / "experiments" / "2026-12-20-camera-target-reading" / "plan_target_error.py"
 
 
 def load_script():
-    return load_benchmark("plan_target_error")
+    """Import the experiment's script (not a package) from its file."""
+    spec = importlib.util.spec_from_file_location("plan_target_error", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def trace_row(seed: int, step: int, position, target, plan: list | None, success: bool) -> dict:

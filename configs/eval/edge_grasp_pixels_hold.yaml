@@ -2,12 +2,12 @@
 # Diffuser's level, "the same rule on the pixel rows"): the checkpoints of
 # configs/train/edge_grasp_pixels_hold_{diffuser,decision_diffuser}.json, trained on 200 camera
 # demonstrations recorded for 4 more frames after success (--hold_steps=4, the expert lifting on),
-# with the camera recipe of edge_grasp_pixels.yaml (2000 steps, batch 32, one image frame, 76x76
+# with the camera recipe of experiments/2026-12-16-cameras-first-recipe/edge_grasp_pixels.yaml (2000 steps, batch 32, one image frame, 76x76
 # random crop of agentview and robot0_eye_in_hand, proprioception; no environment state). Nothing
 # here was tuned on pixels or on this task: every row runs its policy's defaults, chosen on the
 # state-based ObstacleReach validation panel (Decision Diffuser: replanning every 2 steps, the
 # inverse dynamics' own learning rate, the filtered state estimate). The oracle rows do not depend
-# on the data and are in edge_grasp_baselines.yaml (same panel, env and perturbations).
+# on the data and are in experiments/2026-12-16-cameras-first-recipe/edge_grasp_baselines.yaml (same panel, env and perturbations).
 # Perturbations: a distractor box only the cameras see, 1 cm noise on the proprioception, and the
 # contact change of this task (the platform 3 cm taller). Episodes stop at 150 steps.
 # The data (7 minutes here, 36 frames/s; 14,794 frames, 100% success, 20% of episodes touch):

@@ -1,6 +1,6 @@
 # The default head at w = 3.0, two trainings, on the test panel, run once after
-# obstacle_reach_validation_wide_decision_diffuser_guidance_two_trainings.yaml and choosing nothing; the second
-# training at w = 1.2 beside them checks that the retrained checkpoint repeats obstacle_reach_4000_hold_id_lr_seed1001.yaml
+# experiments/2026-12-18-guidance-weight-state/obstacle_reach_validation_wide_decision_diffuser_guidance_two_trainings.yaml and choosing nothing; the second
+# training at w = 1.2 beside them checks that the retrained checkpoint repeats experiments/2026-12-18-guidance-weight-state/obstacle_reach_4000_hold_id_lr_seed1001.yaml
 # (96% / 8% clean, 78% / 28% noisy). Issue 19's rule, per row: success within Diffuser's interval (clean 98% [90, 100];
 # obs_noise 86% [74, 93]) and collisions at most Diffuser's (clean 1 episode of 50, obs_noise 12).
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_guidance_two_trainings.yaml --workers=2

@@ -1,10 +1,10 @@
-# The head for noisy sensors (configs/train/obstacle_reach_decision_diffuser_hold_id_state_noise_4000.json)
+# The head for noisy sensors (experiments/2026-12-18-head-for-noisy-sensors/obstacle_reach_decision_diffuser_hold_id_state_noise_4000.json)
 # at guidance weight 3.0, measured on `validation` in
-# obstacle_reach_validation_decision_diffuser_hold_id_state_noise_guidance.yaml and
-# obstacle_reach_validation_wide_decision_diffuser_state_noise_guidance.yaml, on the held-out `test` panel
+# experiments/2026-12-18-guidance-weight-state/obstacle_reach_validation_decision_diffuser_hold_id_state_noise_guidance.yaml and
+# experiments/2026-12-18-guidance-weight-state/obstacle_reach_validation_wide_decision_diffuser_state_noise_guidance.yaml, on the held-out `test` panel
 # (50 seeds), clean and under 1 cm of observation noise, gain 0.5. The rows it is read against are in
-# obstacle_reach_4000_hold_id_state_noise.yaml (the same head at the default weight, this release's
-# Decision Diffuser, Diffuser) and obstacle_reach_4000_hold_guidance.yaml (the default head at w = 3.0),
+# experiments/2026-12-18-head-for-noisy-sensors/obstacle_reach_4000_hold_id_state_noise.yaml (the same head at the default weight, this release's
+# Decision Diffuser, Diffuser) and experiments/2026-12-18-guidance-weight-state/obstacle_reach_4000_hold_guidance.yaml (the default head at w = 3.0),
 # same seeds and perturbations; the evaluation is deterministic given seed and checkpoint.
 #   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_id_state_noise_guidance.yaml --workers=2
 env:

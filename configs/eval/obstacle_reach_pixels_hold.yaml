@@ -2,7 +2,7 @@
 # Diffuser's level, "the same rule on the pixel rows"): the checkpoints of
 # configs/train/obstacle_reach_pixels_hold_{diffuser,decision_diffuser}.json, trained on 200 camera
 # demonstrations recorded for 4 more frames after success (--hold_steps=4, as the state-based
-# headline's data), with the camera recipe of obstacle_reach_pixels.yaml (2000 steps, batch 32, one
+# headline's data), with the camera recipe of experiments/2026-12-16-cameras-first-recipe/obstacle_reach_pixels.yaml (2000 steps, batch 32, one
 # image frame, 76x76 random crop of agentview and robot0_eye_in_hand, proprioception; no
 # environment state). Nothing here was tuned on pixels: every row runs its policy's defaults,
 # chosen on the state-based validation panel (Decision Diffuser: replanning every 2 steps, the
