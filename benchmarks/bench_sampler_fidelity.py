@@ -10,7 +10,7 @@ dataset's units over the planned end-effector path (`--position_dims` of `observ
 - plan_ms: median time of one plan (one candidate), this process, one thread.
 
 It reads no closed-loop outcome; `lerobot-diffuser-eval` gives those
-(configs/eval/obstacle_reach_validation_steps.yaml).
+(experiments/2026-12-15-state-planners-at-1000-steps/obstacle_reach_validation_steps.yaml).
 
     python benchmarks/bench_sampler_fidelity.py --checkpoint outputs/train/obstacle_reach_decision_diffuser \
         --settings num_inference_steps=20 num_inference_steps=10,ddim_eta=0 ... [--windows 64]

@@ -46,7 +46,7 @@ def check_config_file(argv: typing.Sequence[str]) -> None:
     if value is None:
         return
     path = Path(value).expanduser()
-    expected = "a YAML or JSON file of flags, e.g. configs/eval/obstacle_reach.yaml"
+    expected = "a YAML or JSON file of flags, e.g. configs/eval/obstacle_reach_4000_hold_headline.yaml"
     if not path.is_file():
         raise UserInputError(f"--config_path={value} is not a file; expected {expected}.")
     try:

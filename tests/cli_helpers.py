@@ -27,9 +27,11 @@ def run_cli(command: str, *args: str, timeout: int = 600) -> subprocess.Complete
 
 
 def load_benchmark(name: str):
-    """Import a script of benchmarks/ (not a package) by its file name, e.g. "swap_inverse_dynamics"."""
-    path = Path(__file__).resolve().parents[1] / "benchmarks" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(name, path)
+    """Import a script (not a package): a name in benchmarks/ ("bench_training") or a path from the
+    repository root ("experiments/<folder>/<script>.py")."""
+    root = Path(__file__).resolve().parents[1]
+    path = root / name if name.endswith(".py") else root / "benchmarks" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(path.stem, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

@@ -1,4 +1,4 @@
-"""benchmarks/swap_inverse_dynamics.py: one Decision Diffuser's planner with another's head."""
+"""experiments/2026-12-18-head-for-noisy-sensors/swap_inverse_dynamics.py: one Decision Diffuser's planner with another's head."""
 
 import json
 from pathlib import Path
@@ -12,7 +12,7 @@ from lerobot_diffuser.policies.decision_diffuser.modeling_decision_diffuser impo
 
 
 def load_script():
-    return load_benchmark("swap_inverse_dynamics")
+    return load_benchmark("experiments/2026-12-18-head-for-noisy-sensors/swap_inverse_dynamics.py")
 
 
 def saved_checkpoint(folder: Path, dataset: Path, seed: int):

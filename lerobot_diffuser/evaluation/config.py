@@ -1,6 +1,6 @@
 """`lerobot-diffuser-eval` settings: one draccus dataclass, every field documented (shown by --help).
 
-    lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach.yaml
+    lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_headline.yaml
     lerobot-diffuser-eval --env.type=robosuite --env.task=ObstacleReach \\
         --policies='{dd: CKPT_DIR, diffuser: CKPT_DIR, dp: CKPT_DIR, mpc: builtin, expert: builtin}' \\
         --seeds=test --perturbations='[none, obs_noise=0.02, action_delay=2]' --output_dir=OUT
