@@ -18,9 +18,61 @@ TINY_POLICY_FLAGS = [
 ]
 
 
-def run_cli(command: str, *args: str, timeout: int = 600) -> subprocess.CompletedProcess:
-    """Run one of the installed console scripts (lerobot-train, lerobot-eval, ...) and fail with its output."""
-    result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=timeout)
+# Our console scripts' entry points (pyproject.toml [project.scripts]): `run_cli` calls these in the
+# test's process, as the installed script does, unless `in_process=False`. A subprocess pays LeRobot's
+# whole import again (about 10 s of CPU here); the tests that are about the process itself (signals,
+# exit status, the installed script) start one. tests/test_cli_errors.py keeps a subprocess per script.
+OWN_COMMANDS = {
+    "lerobot-diffuser-eval": "lerobot_diffuser.evaluation.harness:main",
+    "lerobot-diffuser-collect": "lerobot_diffuser.data.collect:main",
+    "lerobot-diffuser-label-returns": "lerobot_diffuser.returns.label:main",
+}
+
+
+def run_in_process(command: str, *args: str) -> subprocess.CompletedProcess:
+    """One of our commands' `main()` here, with its argv, stdout and stderr; what it changes in the
+    process (signal handlers, torch threads, the root logger, the one-line error mode of our parsers)
+    is put back."""
+    import contextlib
+    import importlib
+    import io
+    import logging
+    import signal
+
+    import torch
+
+    from lerobot_diffuser.compat import draccus_errors
+
+    module, name = OWN_COMMANDS[command].split(":")
+    main = getattr(importlib.import_module(module), name)
+    saved = (list(sys.argv), draccus_errors._OWN_COMMAND[0], torch.get_num_threads(),
+             {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGINT)},
+             list(logging.getLogger().handlers), logging.getLogger().level)  # LeRobot's init_logging clears them
+    out, err, code = io.StringIO(), io.StringIO(), 0
+    sys.argv = [str(BIN / command), *args]
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                main()
+            except SystemExit as exit_:
+                code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
+    finally:
+        sys.argv, draccus_errors._OWN_COMMAND[0] = saved[0], saved[1]
+        torch.set_num_threads(saved[2])
+        for sig, handler in saved[3].items():
+            signal.signal(sig, handler)
+        logging.getLogger().handlers[:] = saved[4]
+        logging.getLogger().setLevel(saved[5])
+    return subprocess.CompletedProcess([command, *args], code, out.getvalue(), err.getvalue())
+
+
+def run_cli(command: str, *args: str, timeout: int = 600, in_process: bool = True) -> subprocess.CompletedProcess:
+    """Run one of the installed console scripts (lerobot-train, lerobot-eval, ...) and fail with its
+    output; our own commands run in this process (`run_in_process`) unless `in_process=False`."""
+    if in_process and command in OWN_COMMANDS:
+        result = run_in_process(command, *args)
+    else:
+        result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=timeout)
     if result.returncode != 0:
         raise AssertionError(f"{command} exited {result.returncode}\n--- stdout\n{result.stdout[-4000:]}\n--- stderr\n{result.stderr[-6000:]}")
     return result

@@ -15,7 +15,7 @@ import typing
 from pathlib import Path
 
 import pytest
-from cli_helpers import BIN, run_cli, train_args
+from cli_helpers import BIN, OWN_COMMANDS, run_cli, run_in_process, train_args
 
 from lerobot_diffuser.errors import EvaluationError
 from lerobot_diffuser.evaluation.config import ExpertBaselineConfig, FailureRulesConfig, MPCConfig
@@ -25,6 +25,11 @@ ENV = ["--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state
 
 
 def run(command: str, *args: str, timeout: int = 600) -> tuple[subprocess.CompletedProcess, list[str]]:
+    """A command's result and its stderr lines: ours in this process (`run_in_process`; what each
+    installed script does as a process, tests/test_cli_errors.py), LeRobot's as a subprocess."""
+    if command in OWN_COMMANDS:
+        result = run_in_process(command, *args)
+        return result, result.stderr.strip().splitlines()
     result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=timeout)
     return result, result.stderr.strip().splitlines()
 
@@ -158,16 +163,6 @@ def test_a_diagnostic_on_training_seeds_runs_only_when_asked_and_says_so(labelle
     report = (out / "report.md").read_text()
     assert f"- note: {said}" in report and "--allow_training_seeds=true" in report
     assert sorted(json.loads((out / "seeds.json").read_text())["seeds"]) == [1, 9]
-
-
-def test_unknown_training_seeds_are_said_on_the_terminal(pusht_state_dataset, tmp_path):
-    """A dataset not collected by us (here PushT's scripted episodes): the check cannot be made, and the user is told."""
-    run_cli("lerobot-train", *train_args("decision_diffuser", pusht_state_dataset, tmp_path / "train", 2))
-    result = run_cli("lerobot-diffuser-eval", "--env.type=pusht", "--env.obs_type=environment_state_agent_pos",
-                     f"--policies={{dd: {tmp_path / 'train'}}}", "--seeds=[7]", "--max_steps=3",
-                     f"--output_dir={tmp_path / 'eval'}")
-    warnings = [line for line in result.stderr.splitlines() if line.startswith("warning: dd: training seeds unknown")]
-    assert warnings and "panel disjointness not checked" in warnings[0], result.stderr[-2000:]
 
 
 # --- 3, 4. damaged inputs named in one line ------------------------------------------------------

@@ -8,7 +8,7 @@ import time
 
 import pandas as pd
 import pytest
-from cli_helpers import BIN, run_cli, train_args
+from cli_helpers import BIN, run_cli, run_in_process, train_args
 
 ENV = ["--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state"]
 ARTIFACT = ("config.json", "seeds.json", "metrics.json", "episodes.parquet", "failures.json", "report.md",
@@ -122,11 +122,10 @@ def test_interrupted_run_leaves_an_artifact_and_resume_completes_it(reach_checkp
     assert _metrics_without_latency(out) == _metrics_without_latency(full)
 
     # A changed config is refused on --resume; an existing folder without either flag too.
-    changed = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, out, "--resume=true",
-                              "--max_steps=10")], capture_output=True, text=True)
+    changed = run_in_process("lerobot-diffuser-eval", *eval_args(reach_checkpoint, out, "--resume=true",
+                              "--max_steps=10"))
     assert changed.returncode == 2 and "max_steps" in changed.stderr.strip().splitlines()[-1]
-    again = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, out)],
-                           capture_output=True, text=True)
+    again = run_in_process("lerobot-diffuser-eval", *eval_args(reach_checkpoint, out))
     assert again.returncode == 2 and "--overwrite=true" in again.stderr.strip().splitlines()[-1]
 
 
@@ -143,7 +142,7 @@ def test_interrupted_run_leaves_an_artifact_and_resume_completes_it(reach_checkp
 def test_bad_inputs_are_refused_before_any_episode(reach_checkpoint, tmp_path, flags, expected):
     out = tmp_path / "refused"
     base = [a for a in eval_args(reach_checkpoint, out) if not any(a.startswith(f.split("=")[0] + "=") for f in flags)]
-    result = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *base, *flags], capture_output=True, text=True)
+    result = run_in_process("lerobot-diffuser-eval", *base, *flags)
     assert result.returncode == 2, result.stderr[-2000:]
     assert expected in result.stderr.strip().splitlines()[-1]
     assert not (out / "parts").exists() or not any((out / "parts").iterdir())
@@ -175,11 +174,15 @@ def test_edge_grasp_expert_row_and_mpc_not_applicable_with_its_reason(tmp_path):
 
 
 def test_pusht_runs_with_the_metrics_it_can_give(pusht_state_dataset, tmp_path):
-    """Any env LeRobot makes: pusht has success but no collision signal, so collision metrics are n/a."""
+    """Any env LeRobot makes: pusht has success but no collision signal, so collision metrics are n/a.
+    A dataset not collected by us (PushT's scripted episodes): the training-seed check cannot be made,
+    and the user is told on the terminal."""
     run_cli("lerobot-train", *train_args("decision_diffuser", pusht_state_dataset, tmp_path / "train", 2))
     out = tmp_path / "eval"
-    run_cli("lerobot-diffuser-eval", "--env.type=pusht", "--env.obs_type=environment_state_agent_pos",
-            f"--policies={{dd: {tmp_path / 'train'}}}", "--seeds=[7]", "--max_steps=10", f"--output_dir={out}")
+    result = run_cli("lerobot-diffuser-eval", "--env.type=pusht", "--env.obs_type=environment_state_agent_pos",
+                     f"--policies={{dd: {tmp_path / 'train'}}}", "--seeds=[7]", "--max_steps=10", f"--output_dir={out}")
+    warnings = [line for line in result.stderr.splitlines() if line.startswith("warning: dd: training seeds unknown")]
+    assert warnings and "panel disjointness not checked" in warnings[0], result.stderr[-2000:]
     row = json.loads((out / "metrics.json").read_text())["rows"]["dd|none"]
     assert row["n_episodes"] == 1 and row["success_rate"]["value"] is not None
     assert row["collision_rate"]["value"] is None
@@ -208,8 +211,8 @@ def test_one_checkpoint_gives_several_rows_through_policy_flags(reach_checkpoint
     assert "| five | n_action_steps=2 | horizon 8, n_action_steps 2, num_inference_steps 10, num_candidates 5," in report
     assert json.loads((out / "config.json").read_text())["checkpoints"]["five"]["overrides"] == ["--num_candidates=5", "--warm_start_timestep=29"]
 
-    bad = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",
-                          "--seeds=[5]", f"--output_dir={tmp_path / 'bad'}"], capture_output=True, text=True)
+    bad = run_in_process("lerobot-diffuser-eval", *ENV, f"--policies={{x: '{reach_checkpoint} --warp_drive=1'}}",
+                          "--seeds=[5]", f"--output_dir={tmp_path / 'bad'}")
     assert bad.returncode == 2 and "x: --warp_drive is not a field of the checkpoint's DiffuserConfig" in bad.stderr.strip().splitlines()[-1]
 
 
@@ -220,6 +223,6 @@ def test_episodes_in_several_processes_give_the_same_artifact(reach_checkpoint, 
     assert _metrics_without_latency(out) == _metrics_without_latency(first_run)
     assert json.loads((out / "config.json").read_text())["not_applicable"].keys() == \
         json.loads((first_run / "config.json").read_text())["not_applicable"].keys()
-    refused = subprocess.run([str(BIN / "lerobot-diffuser-eval"), *eval_args(reach_checkpoint, tmp_path / "x", "--workers=2",
-                              "--rerun=true")], capture_output=True, text=True)
+    refused = run_in_process("lerobot-diffuser-eval", *eval_args(reach_checkpoint, tmp_path / "x", "--workers=2",
+                              "--rerun=true"))
     assert refused.returncode == 2 and "--rerun=true writes one recording" in refused.stderr.strip().splitlines()[-1]

@@ -7,10 +7,12 @@ import pytest
 from cli_helpers import BIN, eval_args, run_cli, train_args
 from safetensors.torch import load_file
 
+# Both planners from the camera, and Decision Diffuser state-only (its settings chosen from the features
+# differ there). Diffuser state-only trains and resumes in tests/test_ema.py and goes through
+# lerobot-eval on pusht's state in tests/test_lerobot_defaults.py::test_lerobot_eval_with_two_envs.
 CASES = [
     ("diffuser", "pusht_image_dataset", "pixels_agent_pos"),
     ("decision_diffuser", "pusht_image_dataset", "pixels_agent_pos"),
-    ("diffuser", "pusht_state_dataset", "environment_state_agent_pos"),
     ("decision_diffuser", "pusht_state_dataset", "environment_state_agent_pos"),
 ]
 
