@@ -85,8 +85,8 @@ def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
 @pytest.mark.parametrize(
     ("command", "args", "sentence"),
     [
-        ("lerobot-train", ["--policy.type=decision_diffuser", "--policy.open_loop_actions=maybe"],
-         "--policy.open_loop_actions: 'maybe' is not true or false; pass one, e.g. --policy.open_loop_actions=false (the default)."),
+        ("lerobot-train", ["--policy.type=decision_diffuser", "--policy.train_value=maybe"],
+         "--policy.train_value: 'maybe' is not true or false; pass one, e.g. --policy.train_value=false (the default)."),
         ("lerobot-train", ["--policy.type=diffuser", "--policy.down_dims=abc"],
          "--policy.down_dims: 'abc' is not a list of integers; pass one, e.g. --policy.down_dims=[64,128,256] (the default)."),
         ("lerobot-train", ["--policy.type=decision_diffuser", "--policy.n_action_steps=all"],

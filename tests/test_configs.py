@@ -1,8 +1,10 @@
 """Every config in configs/ (the recipes and the README's tables) and experiments/ (everything else) parses into
 the commands' own config classes, and every eval row is trained by a config of one of the two folders."""
 
+import dataclasses
 import json
 import re
+import tempfile
 from pathlib import Path
 
 import draccus
@@ -17,6 +19,8 @@ TEMPLATES = CONFIGS / "your_dataset"
 TEMPLATE_FIELDS = {"dataset.repo_id", "dataset.root", "output_dir"}
 # At most this many files in configs/ (README included): recipes and the README's tables only.
 MAX_CONFIG_FILES = 25
+# A policy field an experiment used and a later commit removed: its folder's README says which commit had it.
+REMOVED_FIELD = re.compile(r"^`--policy\.(\w+)` was removed after commit ([0-9a-f]{7,40}); check out that commit to rerun these configs\.$", re.M)
 
 
 def train_configs(with_templates: bool = False) -> list[Path]:
@@ -59,13 +63,31 @@ def flatten(tree: dict, prefix: str = "") -> dict:
     return out
 
 
+def removed_fields(folder: Path) -> set[str]:
+    """The policy fields an experiments/ folder's README lists as removed (none for configs/)."""
+    readme = folder / "README.md"
+    if folder.parent != EXPERIMENTS or not readme.exists():
+        return set()
+    return {field for field, _ in REMOVED_FIELD.findall(readme.read_text())}
+
+
 def train_config_errors(path: Path) -> list[str]:
+    from lerobot.configs.policies import PreTrainedConfig
     from lerobot.configs.train import TrainPipelineConfig
 
-    with draccus.config_type("json"):
-        cfg = draccus.parse(TrainPipelineConfig, str(path), args=[])
     raw = json.loads(path.read_text())
     errors = []
+    removed = removed_fields(path.parent)
+    current = {f.name for f in dataclasses.fields(PreTrainedConfig.get_choice_class(raw["policy"]["type"]))}
+    if removed & current:
+        errors.append(f"its README lists {sorted(removed & current)} as removed, but they are fields")
+    # A field its folder's README lists as removed is parsed away (the config stays as it ran);
+    # any other field the policy does not have is still an error.
+    parsed = {**raw, "policy": {k: v for k, v in raw["policy"].items() if k not in removed}}
+    with tempfile.TemporaryDirectory() as folder, draccus.config_type("json"):
+        parsed_path = Path(folder) / path.name
+        parsed_path.write_text(json.dumps(parsed))
+        cfg = draccus.parse(TrainPipelineConfig, str(parsed_path), args=[])
     if cfg.policy.type != raw["policy"]["type"]:
         errors.append(f"policy.type {cfg.policy.type!r} against the file's {raw['policy']['type']!r}")
     if cfg.policy.push_to_hub is not False or cfg.policy.pretrained_backbone_weights is not None:

@@ -166,7 +166,7 @@ def test_invalid_settings_are_rejected_with_the_fix(overrides, message):
     [
         ("pusht_state_dataset", {"horizon": 16}, 2),  # no camera: replan every 2 steps
         ("pusht_image_dataset", {"horizon": 16}, 8),  # cameras: 8 steps per plan
-        ("pusht_image_dataset", {"horizon": 8}, 7),  # capped at horizon - inverse_dynamics_lookahead
+        ("pusht_image_dataset", {"horizon": 8}, 7),  # capped at horizon - 1
         ("pusht_image_dataset", {"horizon": 16, "n_action_steps": 3}, 3),  # a value given is kept
     ],
 )
@@ -295,41 +295,12 @@ def test_guide_scale_is_in_raw_return_units_and_off_by_default(pusht_state_datas
     assert policy.last_plan.conditioning["value_guidance"]
 
 
-@pytest.mark.parametrize("gain", [None, 0.5])
-def test_decision_diffuser_can_execute_its_plans_actions_open_loop(gain, pusht_state_dataset):
-    """--policy.open_loop_actions=true: between plans the plan's own actions f(planned s_j, planned
-    s_j+1) run as Diffuser runs its chunk, whatever the robot's drift; the state filter still keeps
-    its estimates in the observation history for the next plan."""
+@pytest.mark.parametrize("gain", [None, 0.25])
+def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(gain, pusht_state_dataset):
+    """a_j = f(observed s_j, planned s_{j+1}); with state_filter_gain g the observed s_j is
+    g x observed + (1 - g) x the plan's s_j."""
     policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2,
-                                                          open_loop_actions=True, state_filter_gain=gain)
-    policy.eval()
-    observation = current_observation(batch)
-    drifted = {**observation, OBS_STATE: observation[OBS_STATE] + 0.3}
-    torch.manual_seed(0)
-    sent = [postprocessor(policy.select_action(dict(observation if step == 0 else drifted))).numpy() for step in range(4)]
-    record = policy.last_plan
-    assert record.action_source == "plan" and record.executed_steps == 4
-    np.testing.assert_allclose(np.stack(sent, axis=1), record.candidate_actions[:, 0, :4], atol=1e-4)
-    np.testing.assert_allclose(record.executed_actions, record.candidate_actions[:, 0, :4], atol=1e-4)
-    queued = policy._queues[OBS_STATE][-1]
-    raw = policy.state_guard.apply({OBS_STATE: drifted[OBS_STATE][:, None]})[0][OBS_STATE][:, -1]
-    assert torch.allclose(queued, raw) == (gain is None)  # the estimate replaced the reading
-
-    closed, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2, state_filter_gain=gain)
-    closed.load_state_dict(policy.state_dict())
-    closed.eval()
-    torch.manual_seed(0)
-    closed_sent = [postprocessor(closed.select_action(dict(observation if step == 0 else drifted))).numpy() for step in range(2)]
-    np.testing.assert_allclose(closed_sent[0], sent[0], atol=1e-4)  # the same plan
-    assert not np.allclose(closed_sent[1], sent[1], atol=1e-3)  # closed loop corrects for the drift
-
-
-@pytest.mark.parametrize(("lookahead", "gain"), [(1, None), (3, None), (1, 0.25)])
-def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state(lookahead, gain, pusht_state_dataset):
-    """a_j = f(observed s_j, planned s_{j+k}); k = inverse_dynamics_lookahead (1 = the next state);
-    with state_filter_gain g the observed s_j is g x observed + (1 - g) x the plan's s_j."""
-    policy, batch, _, postprocessor, _ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=2,
-                                                          inverse_dynamics_lookahead=lookahead, state_filter_gain=gain)
+                                                          state_filter_gain=gain)
     policy.eval()
     observation = current_observation(batch)
     torch.manual_seed(0)
@@ -350,7 +321,7 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     history = policy._history_batch(drifted)  # what the head read: the queues, the current step last
     states = planned_states(history, policy.config)[:, -1]
     planned_next = policy.units.map_blocks(
-        record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 1 + lookahead]), inverse=False
+        record.state_keys, torch.as_tensor(record.candidate_states[:, 0, 2]), inverse=False
     )
     if gain is None:
         torch.testing.assert_close(states, raw_now)
@@ -365,7 +336,7 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     np.testing.assert_allclose(record.executed_actions[:, 1], postprocessor(second).numpy(), atol=1e-4)
 
     # The next planning step: the plan is drawn from this observation (from the estimate with the
-    # filter), so the action sent is the new plan's own first action, f(its s_0, its s_k).
+    # filter), so the action sent is the new plan's own first action, f(its s_0, its s_1).
     chunk = policy.config.n_action_steps
     for _ in range(chunk - 2):
         policy.select_action(dict(drifted))
@@ -381,30 +352,8 @@ def test_decision_diffuser_acts_from_the_observed_state_and_the_plans_next_state
     if gain is not None:  # from the estimate: g x observed + (1 - g) x the last plan's forecast of this step
         observed_now = gain * observed_now + (1 - gain) * normalised(record.candidate_states[:, 0, chunk])
     torch.testing.assert_close(normalised(replanned.candidate_states[:, 0, 0]), observed_now, rtol=1e-4, atol=1e-4)
-    # The plan's own actions: one per pair (s_t, s_t+k), so horizon - k of them.
-    assert record.candidate_actions.shape[2] == policy.config.horizon - lookahead
-
-
-def test_decision_diffusers_inverse_dynamics_learns_from_states_k_steps_apart(pusht_state_dataset):
-    """With inverse_dynamics_lookahead=k the head is trained on (s_t, s_t+k) -> a_t: changing s_t+k
-    changes its loss, changing s_t+1 (when k > 1, not the pair's) does not; n_action_steps must
-    leave k planned states after the chunk."""
-    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_lookahead=3)
-    head = policy.model.inverse_dynamics
-    states = torch.randn(2, 8, policy.config.state_dim)
-    cond = torch.randn(2, head.global_cond_dim)
-    actions = head(states, cond)
-    assert actions.shape[1] == 8 - 3
-    moved = states.clone()
-    moved[:, 1] += 1.0  # s_1 is only the pair (s_1, s_4)'s first state, never a second one
-    changed = (head(moved, cond) - actions).abs().sum(dim=-1)
-    assert (changed[:, 1] > 0).all() and (changed[:, [0, 2, 3, 4]] == 0).all()
-    loss, info = policy.forward(batch)
-    assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
-    with pytest.raises(ValueError, match=r"n_action_steps` \(6\) must be <= horizon - 3 \(5\).*inverse_dynamics_lookahead"):
-        make_config("decision_diffuser", n_action_steps=6, inverse_dynamics_lookahead=3)
-    with pytest.raises(ValueError, match="inverse_dynamics_lookahead` \\(8\\) must be in \\[1, horizon - 1 = 7\\]"):
-        make_config("decision_diffuser", n_action_steps=1, inverse_dynamics_lookahead=8)
+    # The plan's own actions: one per pair (s_t, s_t+1), so horizon - 1 of them.
+    assert record.candidate_actions.shape[2] == policy.config.horizon - 1
 
 
 def test_value_guidance_scale_comes_from_the_value_labels_own_record(pusht_state_dataset):
@@ -467,37 +416,13 @@ def test_decision_diffuser_composes_several_conditions(pusht_state_dataset, tmp_
 def test_decision_diffusers_inverse_dynamics_can_follow_the_pair_alone(pusht_state_dataset):
     """inverse_dynamics_observation=false: the reference's f(s_t, s_{t+1}); the observation cannot
     change the action, only the planned next state can."""
-    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_observation=False,
-                                         inverse_dynamics_next_state_noise=0.05)
+    policy, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_observation=False)
     head = policy.model.inverse_dynamics
     assert head.global_cond_dim == 0 and head.mlp[0].in_features == 2 * policy.config.state_dim
     loss, info = policy.forward(batch)
     assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
     states = torch.randn(3, 4, policy.config.state_dim)
     torch.testing.assert_close(head(states, None), head(states, torch.randn(3, 99)))
-    with pytest.raises(ValueError, match="inverse_dynamics_next_state_noise"):
-        make_config("decision_diffuser", inverse_dynamics_next_state_noise=-1.0)
-
-
-def test_decision_diffusers_state_noise_can_be_a_fraction_of_each_dimensions_range(pusht_state_dataset):
-    """--policy.inverse_dynamics_state_noise_units=range: the head's noise is a fraction of each state
-    dimension's range in the training data, whatever the state's units (PushT's are pixels): 0.05 of
-    the range is 0.1 in the [-1, 1] the state is normalised to; in the state's own units it is 5 pixels
-    over each dimension's range."""
-    fraction, batch, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_state_noise=0.05,
-                                           inverse_dynamics_state_noise_units="range")
-    pixels, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, inverse_dynamics_state_noise=5.0)
-    keys = list(fraction.config.planned_state_features)  # the agent's position and the scene's state
-    low = torch.cat([fraction.units.stat(key, "min") for key in keys])
-    high = torch.cat([fraction.units.stat(key, "max") for key in keys])
-    varies = (high - low) > 1e-6  # dimensions without range get no noise in either units
-    assert varies[:2].all() and (high - low)[:2].min() > 1  # the agent's position spans pixels: the two settings differ
-    torch.testing.assert_close(fraction._state_noise_std(), torch.where(varies, 0.1, 0.0))
-    torch.testing.assert_close(pixels._state_noise_std()[:2], 5.0 * 2 / (high - low)[:2])
-    loss, info = fraction.forward(batch)
-    assert torch.isfinite(loss) and info["inverse_dynamics_loss"] > 0
-    with pytest.raises(ValueError, match="inverse_dynamics_state_noise_units.*range"):
-        make_config("decision_diffuser", inverse_dynamics_state_noise_units="metres")
 
 
 def test_decision_diffusers_inverse_dynamics_can_train_from_a_perturbed_current_state(pusht_state_dataset):
@@ -541,36 +466,6 @@ def test_decision_diffusers_inverse_dynamics_can_train_from_a_perturbed_current_
     torch.testing.assert_close(seen_by_unet[-1][:, : model.encoder.output_dim], model.encode(batch))
     with pytest.raises(ValueError, match="inverse_dynamics_state_noise"):
         make_config("decision_diffuser", inverse_dynamics_state_noise=-0.1)
-
-
-def test_decision_diffusers_state_noise_can_reach_only_a_share_of_the_training_windows(pusht_state_dataset):
-    """inverse_dynamics_state_noise_fraction: each window's head input is either perturbed (every frame
-    of it, and its embedding alike) or exactly the data's, at about the configured share."""
-    policy, batch, *_ = policy_and_batch(
-        "decision_diffuser", pusht_state_dataset, batch_size=64,
-        inverse_dynamics_state_noise=5.0, inverse_dynamics_state_noise_fraction=0.5,
-    )
-    model, config = policy.model, policy.config
-    state_dim = config.state_dim
-    seen = []
-    model.inverse_dynamics.mlp.register_forward_hook(lambda module, inputs, output: seen.append(inputs[0]))
-    torch.manual_seed(0)
-    policy.forward(batch)
-    pairs = seen[-1]
-    states = planned_states(batch, config)[:, config.n_obs_steps - 1 :].to(pairs.dtype)
-    offset = (pairs[..., :state_dim] - states[:, :-1]).abs().amax(dim=-1)  # (B, H - 1)
-    embedding = pairs[:, 0, 2 * state_dim :]
-    embedding_offset = (embedding - model.encode(batch)).abs().amax(dim=-1)  # (B,)
-    noisy = offset[:, 0] > 0
-    # A window is perturbed at every pair or at none, and its embedding with it.
-    assert torch.equal(offset.gt(0).all(dim=1), noisy) and torch.equal(offset.gt(0).any(dim=1), noisy)
-    assert torch.equal(embedding_offset > 0, noisy)
-    assert 16 <= int(noisy.sum()) <= 48  # about half of 64 (binomial: outside this with p < 1e-4)
-    # The clean windows see the data's states exactly; the U-Net still trains on all of them.
-    assert offset[~noisy].max().item() == 0.0
-    for bad in (0.0, 1.5):
-        with pytest.raises(ValueError, match="inverse_dynamics_state_noise_fraction"):
-            make_config("decision_diffuser", inverse_dynamics_state_noise=0.01, inverse_dynamics_state_noise_fraction=bad)
 
 
 def test_decision_diffusers_inverse_dynamics_can_learn_at_its_own_rate(pusht_state_dataset):

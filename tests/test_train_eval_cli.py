@@ -42,10 +42,10 @@ def test_train_resume_and_eval(policy_type, dataset_fixture, obs_type, request, 
         assert config["return_spec"]["type"] == "dataset"
         assert config["return_normalisation"]["range"] == [0.0, 1.0]
         # The settings chosen from the features when the policy was made are the ones recorded.
-        chosen = (config["guidance_weight"], config["inverse_dynamics_state_noise"], config["inverse_dynamics_state_noise_units"])
-        assert chosen == ((3.0, 0.0, "state") if dataset_fixture == "pusht_state_dataset" else (1.2, 0.0, "state"))
+        chosen = (config["guidance_weight"], config["inverse_dynamics_state_noise"])
+        assert chosen == ((3.0, 0.0) if dataset_fixture == "pusht_state_dataset" else (1.2, 0.0))
         train_config = json.loads((checkpoint / "train_config.json").read_text())["policy"]
-        assert (train_config["guidance_weight"], train_config["inverse_dynamics_state_noise"]) == chosen[:2]
+        assert (train_config["guidance_weight"], train_config["inverse_dynamics_state_noise"]) == chosen
 
     # --resume=true continues from the saved step to the new --steps.
     before = load_file(checkpoint / "model.safetensors")

@@ -222,7 +222,7 @@ class LeRobotAgent:
 # a planner's unset warm_start; the timestep a warm start re-noises to only where it warm-starts).
 SAMPLING_FIELDS = ("horizon", "n_action_steps", "num_inference_steps", "num_candidates", "sampling_temperature",
                    "guidance_weight", "target_return", "conditions", "condition_targets", "condition_weights",
-                   "state_filter_gain", "open_loop_actions")
+                   "state_filter_gain")
 
 
 def sampling_settings(policy) -> dict:

@@ -84,10 +84,6 @@ class PlannerConfig(DiffusionConfig):
 
     # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1], the estimate kept in the observation history in place of the reading; None = the observed state as it is (default None).
     state_filter_gain: float | None = None
-    # Gain of the same filter for observation.environment_state (the scene: target, object, obstacle), in (0, 1]; a scene that stands still is best averaged over more steps than the moving robot; None = state_filter_gain (default None).
-    state_filter_environment_gain: float | None = None
-    # Forecast the current state from the estimate's own velocity instead of the previous plan (an alpha-beta filter, updated at every control step: forecast = last estimate + velocity, velocity += this gain x (observed - forecast)), in (0, 1]; needs state_filter_gain; None = forecast from the plan (default None).
-    state_filter_velocity_gain: float | None = None
 
     # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.
     value_key: str = "observation.return_to_go"
@@ -160,17 +156,6 @@ class PlannerConfig(DiffusionConfig):
             raise ValueError(
                 f"`state_filter_gain` must be in (0, 1] (1 = the observation alone) or null, got {self.state_filter_gain}."
             )
-        for name, gain, null_means in (
-            ("state_filter_environment_gain", self.state_filter_environment_gain, "state_filter_gain for the scene"),
-            ("state_filter_velocity_gain", self.state_filter_velocity_gain, "the previous plan's forecast"),
-        ):
-            if gain is not None and self.state_filter_gain is None:
-                raise ValueError(
-                    f"`{name}` ({gain}) needs the state filter on; pass --policy.state_filter_gain=G too (in (0, 1]), "
-                    f"or leave --policy.{name} null."
-                )
-            if gain is not None and not 0.0 < gain <= 1.0:
-                raise ValueError(f"`{name}` must be in (0, 1] or null ({null_means}), got {gain}.")
         if self.ema_start_step < 0:
             raise ValueError(f"`ema_start_step` must be >= 0, got {self.ema_start_step}.")
         if self.timestep_spacing not in ("trailing", "leading", "linspace"):

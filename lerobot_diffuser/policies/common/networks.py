@@ -118,22 +118,15 @@ class ValueHead(nn.Module):
 
 
 class InverseDynamics(nn.Module):
-    """a_t = f(s_t, s_{t+k}[, observation embedding]) (Ajay et al. 2022, sec. 3.1: the pair alone, k = 1).
+    """a_t = f(s_t, s_{t+1}[, observation embedding]) (Ajay et al. 2022, sec. 3.1: the pair alone).
 
     global_cond_dim = 0 leaves the observation embedding out, as the reference does: with it the head
     can act as a behaviour-cloning policy of the observation and ignore the plan it should follow.
-    lookahead k > 1 reads the state k steps ahead instead of the next one: the displacement a plan
-    makes over k steps is k times larger than one step's against the same roughness, and under a
-    position controller whose velocity is not in the state, one step's displacement says as much
-    about the velocity the hand already has as about the action.
     """
 
-    def __init__(self, state_dim: int, action_dim: int, global_cond_dim: int, hidden_dim: int, lookahead: int = 1):
+    def __init__(self, state_dim: int, action_dim: int, global_cond_dim: int, hidden_dim: int):
         super().__init__()
-        if lookahead < 1:
-            raise ValueError(f"InverseDynamics lookahead must be >= 1, got {lookahead}.")
         self.global_cond_dim = global_cond_dim
-        self.lookahead = lookahead
         self.mlp = nn.Sequential(
             nn.Linear(2 * state_dim + global_cond_dim, hidden_dim),
             nn.Mish(),
@@ -142,23 +135,16 @@ class InverseDynamics(nn.Module):
             nn.Linear(hidden_dim, action_dim),
         )
 
-    def forward(
-        self, states: Tensor, global_cond: Tensor | None, next_state_noise: float = 0.0, current_states: Tensor | None = None
-    ) -> Tensor:
-        """states (B, T, S) -> actions (B, T - k, A), one per pair (s_t, s_{t+k}); `next_state_noise`
-        (training only) perturbs each pair's s_{t+k}, so that the head follows plans as rough as the
-        planner's, not only the data's exact transitions. `current_states` (B, T, S), if given, is
-        read as each pair's s_t instead of `states` (e.g. the states with an estimate's error added)."""
-        k = self.lookahead
-        following = states[:, k:]
-        if next_state_noise > 0:
-            following = following + next_state_noise * torch.randn_like(following)
+    def forward(self, states: Tensor, global_cond: Tensor | None, current_states: Tensor | None = None) -> Tensor:
+        """states (B, T, S) -> actions (B, T - 1, A), one per pair (s_t, s_{t+1}). `current_states`
+        (B, T, S), if given, is read as each pair's s_t instead of `states` (e.g. the states with an
+        estimate's error added)."""
         current = states if current_states is None else current_states
-        return self._actions(torch.cat([current[:, :-k], following], dim=-1), global_cond)
+        return self._actions(torch.cat([current[:, :-1], states[:, 1:]], dim=-1), global_cond)
 
-    def act(self, current: Tensor, ahead: Tensor, global_cond: Tensor | None) -> Tensor:
-        """(B, S) state now and (B, S) the state k steps ahead -> (B, A) the action to take now."""
-        return self._actions(torch.cat([current, ahead], dim=-1)[:, None], global_cond)[:, 0]
+    def act(self, current: Tensor, following: Tensor, global_cond: Tensor | None) -> Tensor:
+        """(B, S) state now and (B, S) the plan's next state -> (B, A) the action to take now."""
+        return self._actions(torch.cat([current, following], dim=-1)[:, None], global_cond)[:, 0]
 
     def _actions(self, pairs: Tensor, global_cond: Tensor | None) -> Tensor:
         if self.global_cond_dim == 0:

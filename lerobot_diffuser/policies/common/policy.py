@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import torch
 from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.policies.utils import populate_queues
-from lerobot.utils.constants import ACTION, OBS_ENV_STATE
+from lerobot.utils.constants import ACTION
 from torch import Tensor, nn
 
 from lerobot_diffuser.errors import PolicyFeatureError
@@ -130,7 +130,6 @@ class PlannerPolicy(PreTrainedPolicy):
         self._queues = {key: deque(maxlen=self.config.n_obs_steps) for key in self._observation_keys}
         self._queues[ACTION] = deque(maxlen=self.config.n_action_steps)
         self.last_plan = None
-        self._velocity_filter: dict[str, tuple[Tensor, Tensor]] | None = None  # block -> (estimate, velocity)
 
     def _warm_start_init(self, batch_size: int) -> Tensor | None:
         """The previous chosen plan advanced by the steps executed since, its last step held to fill
@@ -174,8 +173,6 @@ class PlannerPolicy(PreTrainedPolicy):
         step's history holds the estimates of the steps before it: with two frames, the embedding
         would otherwise read the motion between a filtered frame and a raw, noisy one. The first plan
         after reset(), and a plan that did not run (hold fallback), leave the observation as it is."""
-        if self.config.state_filter_velocity_gain is not None:
-            return history  # the velocity forecast: select_action already put this step's estimate in the queues
         gain = self.config.state_filter_gain
         record = self.last_plan
         if gain is None or record is None or record.executed_steps == 0 or bool(self._hold.any()):
@@ -188,49 +185,12 @@ class PlannerPolicy(PreTrainedPolicy):
                 self._queues[key][-1] = history[key][:, -1]
         return history
 
-    def _block_gain(self, key: str) -> float:
-        if key == OBS_ENV_STATE and self.config.state_filter_environment_gain is not None:
-            return self.config.state_filter_environment_gain
-        return self.config.state_filter_gain
-
-    def _track_state(self) -> None:
-        """With `state_filter_velocity_gain` h, one step of an alpha-beta filter on this step's reading,
-        once per control step (select_action): forecast = last estimate + velocity, estimate =
-        forecast + g x (observed - forecast), velocity += h x (observed - forecast); the estimate
-        replaces the reading in the observation queues, where planning and Decision Diffuser's head
-        read it. The plan's own forecast (the default) assumes the robot moved as planned; a head that
-        acts on the estimate makes that true only as far as the estimate is, and an error it leaves
-        persists from plan to plan (a lag behind a robot that moves faster than planned). The velocity
-        forecast needs no plan: the first reading after reset() is the estimate, at velocity zero.
-        Written here (a few tensor operations per block) rather than with a filtering library, which
-        would hold the state outside the policy's queues and reset()."""
-        velocity_gain = self.config.state_filter_velocity_gain
-        if velocity_gain is None:  # the config refuses it without state_filter_gain
-            return
-        tracked = {}
-        for key, _ in split_state_blocks(self.config):
-            if not self._queues.get(key):
-                return  # a caller of predict_action_chunk alone: no per-step readings to filter
-            observed = self._queues[key][-1]
-            if self._velocity_filter is None:
-                estimate, velocity = observed, torch.zeros_like(observed)
-            else:
-                last, velocity = self._velocity_filter[key]
-                forecast = last + velocity
-                innovation = observed - forecast
-                estimate = forecast + self._block_gain(key) * innovation
-                velocity = velocity + velocity_gain * innovation
-            self._queues[key][-1] = estimate
-            tracked[key] = (estimate, velocity)
-        self._velocity_filter = tracked
-
     def _estimated_history(self, history: dict[str, Tensor], forecast: Tensor) -> dict[str, Tensor]:
         """`history` with its current planned state replaced by the estimate g x observed + (1 - g) x
-        `forecast` (B, S), block by block (`state_filter_gain` set; the environment's block at
-        `state_filter_environment_gain` when given)."""
+        `forecast` (B, S), g = `state_filter_gain`, block by block."""
+        gain = self.config.state_filter_gain
         out, start = dict(history), 0
         for key, dim in split_state_blocks(self.config):
-            gain = self._block_gain(key)
             observed = history[key][:, -1]
             estimate = gain * observed + (1 - gain) * forecast[:, start : start + dim].to(observed.dtype)
             out[key] = torch.cat([history[key][:, :-1], estimate[:, None]], dim=1)
@@ -401,7 +361,6 @@ class PlannerPolicy(PreTrainedPolicy):
         batch = {key: value for key, value in batch.items() if key != ACTION}
         self.check_camera_shapes(batch)
         self._queues = populate_queues(self._queues, batch)
-        self._track_state()
         if len(self._queues[ACTION]) == 0:
             chunk = self.predict_action_chunk(batch, **kwargs)
             self._queues[ACTION].extend(chunk.transpose(0, 1))

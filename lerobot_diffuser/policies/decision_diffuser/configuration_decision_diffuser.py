@@ -29,8 +29,8 @@ class DecisionDiffuserConfig(PlannerConfig):
     guidance and on the camera embedding of the last `n_obs_steps` frames. An inverse-dynamics head
     a_t = f(s_t, s_{t+1}, observation embedding), trained jointly, gives the action that runs at
     each control step j from the *observed* state s_j and the plan's state s_{j+1} (as Ajay et al.
-    evaluate; s_{j+k} with `inverse_dynamics_lookahead` k); after `n_action_steps` (<= horizon - k)
-    such steps it replans. Unset, `n_action_steps` is chosen when the policy is made: 2 without
+    evaluate); after `n_action_steps` (<= horizon - 1) such steps it replans. Unset, `n_action_steps`
+    is chosen when the policy is made: 2 without
     cameras (replanning more often cut its collisions on the state-based validation panel), 8 with
     cameras (there 8 steps per plan let the actions follow the plans and won on ObstacleReach's and
     EdgeGrasp's camera validation panels; docs/RESULTS.md); Diffuser's default is 8 either way.
@@ -79,30 +79,14 @@ class DecisionDiffuserConfig(PlannerConfig):
         inverse_dynamics_weight: weight of its loss next to the diffusion loss (default 1.0).
         inverse_dynamics_observation: whether the head also reads the observation embedding (default
             True); False is the reference's f(s_t, s_{t+1}), which must follow the plan.
-        open_loop_actions: between plans, run the plan's own actions f(planned s_j, planned
-            s_{j+k}) open loop, as Diffuser runs its chunk (default False: each action from the
-            observed state, as Ajay et al.).
-        inverse_dynamics_next_state_noise: Gaussian noise (std, normalised units) on s_{t+1} in training
-            (default 0), so the head stays sensible on a planned next state as rough as the planner's.
         inverse_dynamics_state_noise: Gaussian noise in the state's own units (metres for robosuite's
             positions) on s_t and on the states of the head's observation embedding, one draw for both
             (default 0), so it acts sensibly from a state estimate that is off by as much.
-        inverse_dynamics_state_noise_units: what `inverse_dynamics_state_noise` is measured in: "state"
-            (the state's own units, default) or "range" (a fraction of each dimension's range in the
-            training data, the same for any units: 0.025 is 1 cm on a 40 cm range).
-        inverse_dynamics_state_noise_fraction: the share of training windows whose head input carries
-            that noise, drawn per window (default 1.0: every one); the others keep the data's states, so
-            the head also sees the exact current state a clean estimate is close to.
         inverse_dynamics_lr: the head's own learning rate, a parameter group of its own (default
             1e-3; null = `optimizer_lr`, 1e-4, as the U-Net, which earlier releases used). At 1e-4
             under the cosine schedule the head underfit the demonstrations' actions near the goal
             (0.43 of the action range toward the target where they act with 0.73) and the closed
             loop stopped short of the target (docs/RESULTS.md).
-        inverse_dynamics_lookahead: k in a_t = f(s_t, s_{t+k}) (default 1, the reference's next state);
-            at inference the plan's state k steps ahead of the current step. A plan's displacement over
-            k steps stands out k times more from its roughness, and with a position controller whose
-            velocity the state does not hold, one step's displacement is partly the velocity already
-            there rather than the action (measured worse on ObstacleReach: docs/RESULTS.md).
 
     State estimate:
         state_filter_gain: plan and act from g x observed + (1 - g) x the previous plan's forecast
@@ -111,10 +95,6 @@ class DecisionDiffuserConfig(PlannerConfig):
             observation noise into action noise at full gain; on the validation panel under 1 cm of
             noise the estimate took success from 42% to 92%, clean success unchanged
             (docs/RESULTS.md, "The state estimate at every step").
-        state_filter_velocity_gain: forecast from the estimate's own velocity (an alpha-beta filter)
-            instead of the previous plan (default None: the plan). Nearer the true state, but on the
-            validation panel the head then corrects the plan's roughness at full weight: worse clean
-            and under noise (docs/RESULTS.md, "A state estimate closer to the truth").
 
     Candidates:
         num_candidates: plans drawn per planning step in one batch (default 1); the first feasible
@@ -127,7 +107,7 @@ class DecisionDiffuserConfig(PlannerConfig):
             see lerobot_diffuser/feasibility/config.py); off by default.
     """
 
-    # Planned steps executed before replanning, each from the observed state (<= horizon - inverse_dynamics_lookahead); null = chosen from the features when the policy is made: 2 without cameras (replanning at 10 Hz at 20 Hz control, chosen on the state-based validation panel; the reference replans every step), 8 with cameras (chosen on ObstacleReach's camera validation panel and kept on EdgeGrasp's, docs/RESULTS.md), capped at horizon - inverse_dynamics_lookahead; the checkpoint records the value (default null).
+    # Planned steps executed before replanning, each from the observed state (<= horizon - 1); null = chosen from the features when the policy is made: 2 without cameras (replanning at 10 Hz at 20 Hz control, chosen on the state-based validation panel; the reference replans every step), 8 with cameras (chosen on ObstacleReach's camera validation panel and kept on EdgeGrasp's, docs/RESULTS.md), capped at horizon - 1; the checkpoint records the value (default null).
     n_action_steps: int | None = None
     # What the U-Net predicts: "sample" (the clean states; learns faster, see the docstring) or "epsilon" (the noise, as the paper) (default "sample").
     prediction_type: str = "sample"
@@ -167,21 +147,11 @@ class DecisionDiffuserConfig(PlannerConfig):
     inverse_dynamics_weight: float = 1.0
     # Give the inverse-dynamics head the observation embedding as well as (s_t, s_t+1); false = the pair alone, as the reference (default true).
     inverse_dynamics_observation: bool = True
-    # Between plans, execute the plan's own actions f(planned s_j, planned s_j+k) open loop, as Diffuser executes its chunk, instead of recomputing each from the observed state (the paper's closed loop) (default false).
-    open_loop_actions: bool = False
-    # Std, in normalised state units, of noise added to s_t+1 when training the inverse-dynamics head, so it follows plans as rough as the planner's (default 0).
-    inverse_dynamics_next_state_noise: float = 0.0
     # Std, in the state's own units (metres for robosuite positions, as the obs_noise perturbation), of noise added in training to the state the inverse-dynamics head acts from (s_t, and the states of its observation embedding), so it acts sensibly from a state estimate as far off as the filter's; dims without range in the data get none (default 0).
     inverse_dynamics_state_noise: float = 0.0
-    # Units of inverse_dynamics_state_noise: "state" (the state's own units) or "range" (a fraction of each state dimension's min-max range in the training data, whatever its units) (default "state").
-    inverse_dynamics_state_noise_units: str = "state"
-    # Share of training windows, drawn per window, whose inverse-dynamics input carries inverse_dynamics_state_noise; the others keep the data's states (default 1.0: every window).
-    inverse_dynamics_state_noise_fraction: float = 1.0
 
     # Learning rate of the inverse-dynamics head, its own parameter group (the rest of the model keeps optimizer_lr); None = optimizer_lr for every parameter, as before this release (default 0.001).
     inverse_dynamics_lr: float | None = 1e-3
-    # Steps k between the two states the inverse dynamics reads: a_t = f(s_t, s_t+k), the plan's state k ahead at inference; 1 = the next state, as the reference; needs n_action_steps <= horizon - k (default 1).
-    inverse_dynamics_lookahead: int = 1
 
     # Train a value head on the planned states (the return-to-go of value_key, from clean data windows) that ranks the num_candidates plans, the best feasible one running; the paper ranks nothing (default false).
     train_value: bool = False
@@ -193,38 +163,21 @@ class DecisionDiffuserConfig(PlannerConfig):
 
     def __post_init__(self):
         super().__post_init__()
-        k = self.inverse_dynamics_lookahead
-        if k < 1 or k > self.horizon - 1:
+        if self.n_action_steps is not None and self.n_action_steps > self.horizon - 1:
             raise ValueError(
-                f"`inverse_dynamics_lookahead` ({k}) must be in [1, horizon - 1 = {self.horizon - 1}]: the inverse "
-                f"dynamics reads the planned state that many steps ahead; pass --policy.inverse_dynamics_lookahead "
-                f"between 1 and {self.horizon - 1} (default 1)."
-            )
-        if self.n_action_steps is not None and self.n_action_steps > self.horizon - k:
-            raise ValueError(
-                f"decision_diffuser derives action t from planned states t and t+{k} (inverse_dynamics_lookahead), so "
-                f"`n_action_steps` ({self.n_action_steps}) must be <= horizon - {k} ({self.horizon - k}); lower "
-                "--policy.n_action_steps or --policy.inverse_dynamics_lookahead."
+                f"decision_diffuser derives action t from planned states t and t+1, so `n_action_steps` "
+                f"({self.n_action_steps}) must be <= horizon - 1 ({self.horizon - 1}); lower --policy.n_action_steps "
+                "or raise --policy.horizon."
             )
         if self.inverse_dynamics_lr is not None and not self.inverse_dynamics_lr > 0:
             raise ValueError(
                 f"`inverse_dynamics_lr` must be > 0, got {self.inverse_dynamics_lr}; pass e.g. "
                 "--policy.inverse_dynamics_lr=0.001 (the default), or null to train the head at optimizer_lr."
             )
-        for name in ("inverse_dynamics_next_state_noise", "inverse_dynamics_state_noise"):
-            if getattr(self, name) < 0:
-                raise ValueError(f"`{name}` must be >= 0 (a std), got {getattr(self, name)}; pass e.g. --policy.{name}=0.01, or 0 for none.")
-        if self.inverse_dynamics_state_noise_units not in ("state", "range"):
+        if self.inverse_dynamics_state_noise < 0:
             raise ValueError(
-                f"`inverse_dynamics_state_noise_units` must be \"state\" or \"range\", got "
-                f"{self.inverse_dynamics_state_noise_units!r}; pass --policy.inverse_dynamics_state_noise_units=range "
-                "for a fraction of each dimension's range in the data, or state (the default) for the state's own units."
-            )
-        if not 0.0 < self.inverse_dynamics_state_noise_fraction <= 1.0:
-            raise ValueError(
-                f"`inverse_dynamics_state_noise_fraction` must be in (0, 1] (a share of training windows), got "
-                f"{self.inverse_dynamics_state_noise_fraction}; pass e.g. --policy.inverse_dynamics_state_noise_fraction=0.5, "
-                "or 1 for every window (set --policy.inverse_dynamics_state_noise=0 for none)."
+                f"`inverse_dynamics_state_noise` must be >= 0 (a std), got {self.inverse_dynamics_state_noise}; pass e.g. "
+                "--policy.inverse_dynamics_state_noise=0.01, or 0 for none."
             )
         if not 0.0 <= self.condition_dropout < 1.0:
             raise ValueError(f"`condition_dropout` must be in [0, 1), got {self.condition_dropout}.")
@@ -257,7 +210,7 @@ class DecisionDiffuserConfig(PlannerConfig):
     def resolve_sampling_defaults(self) -> None:
         """The sampling settings left unset, chosen once the features are known (the checkpoint then
         records the values that ran): `n_action_steps` 2 without cameras, 8 with (capped at
-        horizon - lookahead); `guidance_weight` 3.0 without cameras, 1.2 with."""
+        horizon - 1); `guidance_weight` 3.0 without cameras, 1.2 with."""
         if self.guidance_weight is None:
             self.guidance_weight = CAMERA_GUIDANCE_WEIGHT if self.image_features else STATE_GUIDANCE_WEIGHT
             logging.info(
@@ -266,7 +219,7 @@ class DecisionDiffuserConfig(PlannerConfig):
             )
         if self.n_action_steps is None:
             chosen = CAMERA_N_ACTION_STEPS if self.image_features else STATE_N_ACTION_STEPS
-            self.n_action_steps = min(chosen, self.horizon - self.inverse_dynamics_lookahead)
+            self.n_action_steps = min(chosen, self.horizon - 1)
             logging.info(
                 "decision_diffuser: n_action_steps=%d (%s; pass --policy.n_action_steps=K to choose)",
                 self.n_action_steps, "cameras" if self.image_features else "no camera",

@@ -51,7 +51,6 @@ class DecisionDiffuserModel(nn.Module):
         self.inverse_dynamics = InverseDynamics(
             self.state_dim, config.action_feature.shape[0],
             self.encoder.output_dim if config.inverse_dynamics_observation else 0, config.inverse_dynamics_hidden_dim,
-            lookahead=config.inverse_dynamics_lookahead,
         )
         self.noise_scheduler = make_noise_scheduler(config)
         self.value_head = ValueHead.for_planner(self.state_dim, config) if config.train_value else None
@@ -97,41 +96,33 @@ class DecisionDiffuserModel(nn.Module):
         target = states if config.prediction_type == "sample" else noise
         weights = (~mask).float()
         # LeRobot pads a window past the episode's end with copies of its last frame, which a
-        # demonstration records *before* the action that succeeds (on ObstacleReach 3.0-4.2 cm from
-        # the target, outside the 3 cm success radius): learning those copies teaches plans to stop
-        # short of the goal. No loss on them, as on padded actions.
+        # demonstration records *before* the action that succeeds: learning those copies teaches
+        # plans to stop short of the goal. No loss on them, as on padded actions.
         pad = padded_states(batch, config) if config.do_mask_loss_for_padding else None
         if pad is not None:
             pad = pad[:, n_obs - 1 :]
             weights = weights * (~pad)[..., None]
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / weights.sum()
 
-        # Inverse dynamics on the data's own states, a_t from (s_t, s_{t+k}) (Ajay et al. train it on
-        # real transitions, k = 1).
-        k = config.inverse_dynamics_lookahead
+        # Inverse dynamics on the data's own states, a_t from (s_t, s_{t+1}) (Ajay et al. train it on
+        # real transitions).
         current_states, head_cond = None, observation_cond
         if state_noise_std is not None:
             # At inference the head acts from a state estimate, in its pair and in its embedding alike:
             # one draw per frame of the window, which the pair's s_t and the embedding's frames share.
             window = planned_states(batch, config)
             noise = state_noise_std.to(window) * torch.randn_like(window)
-            if config.inverse_dynamics_state_noise_fraction < 1:
-                # A share of windows keeps the data's states (the clean estimate's case).
-                noisy_window = torch.rand(window.shape[0], 1, 1, device=window.device) < config.inverse_dynamics_state_noise_fraction
-                noise = noise * noisy_window
             current_states = (window + noise)[:, n_obs - 1 :]
             if self.inverse_dynamics.global_cond_dim:
                 head_cond = self.encoder.with_state_noise(observation_cond, noise[:, :n_obs])
-        predicted_actions = self.inverse_dynamics(
-            states, head_cond, config.inverse_dynamics_next_state_noise, current_states=current_states
-        )
-        n_pairs = predicted_actions.shape[1]  # H - k
+        predicted_actions = self.inverse_dynamics(states, head_cond, current_states=current_states)
+        n_pairs = predicted_actions.shape[1]  # H - 1
         action_error = F.mse_loss(predicted_actions, batch[ACTION][:, :n_pairs], reduction="none").mean(dim=-1)
         valid = torch.ones_like(action_error)
         if config.do_mask_loss_for_padding and "action_is_pad" in batch:
             valid = (~batch["action_is_pad"][:, :n_pairs]).float()
         if pad is not None:  # a pair whose later state is a padded copy is not a transition
-            valid = valid * (~pad[:, k:]).float()
+            valid = valid * (~pad[:, 1:]).float()
         inverse_dynamics_loss = (action_error * valid).sum() / valid.sum().clamp_min(1)
         loss = diffusion_loss + config.inverse_dynamics_weight * inverse_dynamics_loss
         info = {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}
@@ -226,20 +217,15 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         return {"state_noise_std": self._state_noise_std()}
 
     def _state_noise_std(self) -> Tensor | None:
-        """`inverse_dynamics_state_noise` (the state's own units, or with `inverse_dynamics_state_noise_units`
-        "range" a fraction of each dimension's range in the data) per planned-state dimension in
+        """`inverse_dynamics_state_noise` (in the state's own units) per planned-state dimension in
         normalised units, zero where the data has no range (the state guard fixes those at inference,
         so no noise reaches them there); None when it is 0."""
         noise = self.config.inverse_dynamics_state_noise
         if noise == 0:
             return None
         blocks = split_state_blocks(self.config)
-        if self.config.inverse_dynamics_state_noise_units == "range":
-            low = torch.cat([self.units.stat(key, "min") for key, _ in blocks])[None]
-            high = torch.cat([self.units.stat(key, "max") for key, _ in blocks])[None]
-        else:
-            low = torch.zeros(1, self.config.state_dim, device=self.units.stat(OBS_STATE, "min").device)
-            high = low + 1  # one unit of the state
+        low = torch.zeros(1, self.config.state_dim, device=self.units.stat(OBS_STATE, "min").device)
+        high = low + 1  # one unit of the state
         slope = (self.units.map_blocks(blocks, high, inverse=False) - self.units.map_blocks(blocks, low, inverse=False))[0]
         constant = torch.zeros_like(slope, dtype=torch.bool)
         start = 0
@@ -261,8 +247,7 @@ class DecisionDiffuserPolicy(PlannerPolicy):
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
-        """One action per call, from the *observed* state: a_j = f(s_j observed, s_{j+k} planned), k =
-        `inverse_dynamics_lookahead` (1: the plan's next state).
+        """One action per call, from the *observed* state: a_j = f(s_j observed, s_{j+1} planned).
 
         Ajay et al. compute every executed action from the current observation and the plan's next
         state; executing the actions inferred from planned pairs would run the chunk open loop, so a
@@ -274,34 +259,27 @@ class DecisionDiffuserPolicy(PlannerPolicy):
         the plan's own action for this step runs, and `rejected_corrections` lists the step. With
         `state_filter_gain` g, s_j observed is the planner's estimate, g x observed + (1 - g) x the
         plan's s_j, for the pair and the observation embedding alike, kept in the observation
-        history in place of the reading (with `state_filter_velocity_gain`, the alpha-beta estimate
-        that `select_action` put there); at a planning step the action is the new plan's own first
-        one (the plan was drawn from the estimate). With `open_loop_actions` the plan's own actions,
-        f(planned s_j, planned s_{j+k}), run between plans as Diffuser runs its chunk (the record's
-        action_source stays "plan"); the state filter still keeps its estimates in the history.
+        history in place of the reading; at a planning step the action is the new plan's own first
+        one (the plan was drawn from the estimate).
         """
         planned = super().select_action(batch, **kwargs)  # replans when due; the open-loop action
         record = self.last_plan
         step = record.executed_steps - 1
-        if self.config.open_loop_actions:
-            if step > 0:
-                self._filtered_state(self._history_batch(batch), step)  # the estimate replaces the reading
-            return planned
         record.action_source = "inverse_dynamics_from_observed_state"
         if step == 0:
             # The plan was just drawn from this observation (its step 0 is the state it was inpainted
             # with, the filtered estimate when the filter ran, and its embedding is this one's): its
-            # own first action is f(s_0, s_k), already checked by the filters.
+            # own first action is f(s_0, s_1), already checked by the filters.
             return planned
         model = self.planning_model
         # The estimate the planner uses, for the state and for the observation embedding alike, so that
         # observation noise is not fed to the head whole.
         history = self._filtered_state(self._history_batch(batch), step)
         observed = planned_states(history, self.config)[:, -1]
-        ahead = self._chosen_states_normalised[:, step + model.inverse_dynamics.lookahead]
+        following = self._chosen_states_normalised[:, step + 1]
         # The observation embedding only where the head reads it (one encoder forward per step between plans).
         observation = model.encode(history) if model.inverse_dynamics.global_cond_dim else None
-        action = model.inverse_dynamics.act(observed, ahead, observation)
+        action = model.inverse_dynamics.act(observed, following, observation)
         action = torch.where(self._hold[:, None], planned, action)  # the hold fallback sends hold_action
         physical = self._numpy(self.units.unnormalize(ACTION, action))
         if self.config.feasibility.any_filter:
