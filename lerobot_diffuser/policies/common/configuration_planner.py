@@ -21,17 +21,16 @@ RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
 class PlannerConfig(DiffusionConfig):
     """Fields shared by `diffuser` and `decision_diffuser` (documented in each subclass)."""
 
-    # Frames of camera / state history encoded for conditioning (the planning window starts at the current step).
+    # Frames of camera / state history encoded for conditioning, the current one last.
     n_obs_steps: int = 2
-    # Planned steps H, step 0 = now; a multiple of 2**len(down_dims).
+    # Planned steps H, step 0 = now; a multiple of 2**len(down_dims). Raise it to plan farther ahead.
     horizon: int = 16
-    # Planned actions executed before replanning; at most horizon (decision_diffuser: horizon - 1).
+    # Planned actions executed before replanning, at most horizon; fewer = replan more often, more planning time.
     n_action_steps: int = 8
-    # Episode-end frames never used as a window start (0: windows past the end are padded with the last state).
+    # Episode-end frames never used as a window start (0: windows past the end are padded).
     drop_n_last_frames: int = 0
 
-    # Normalisation per feature type. ENV is MIN_MAX here: Diffusion Policy leaves the environment
-    # state raw, a planner denoises it, so it is scaled to [-1, 1] like the robot state.
+    # Normalisation per feature type; ENV is MIN_MAX (Diffusion Policy leaves it raw) since the planners denoise it.
     normalization_mapping: dict[str, NormalizationMode] = field(
         default_factory=lambda: {
             "VISUAL": NormalizationMode.MEAN_STD,
@@ -41,63 +40,62 @@ class PlannerConfig(DiffusionConfig):
         }
     )
 
-    # torchvision weights of the ResNet encoder; None = train from scratch (no Hub needed), e.g. ResNet18_Weights.IMAGENET1K_V1 with use_group_norm=false.
+    # torchvision weights of the ResNet encoder, e.g. ResNet18_Weights.IMAGENET1K_V1 (with use_group_norm=false); None = from scratch.
     pretrained_backbone_weights: str | None = None
-    # GroupNorm instead of BatchNorm in the encoder backbone (needs pretrained_backbone_weights=None).
+    # GroupNorm instead of BatchNorm in the encoder (needs pretrained_backbone_weights=None).
     use_group_norm: bool = True
     # (H, W) random crop in training, center crop at inference; None = no crop.
     crop_shape: tuple[int, int] | None = None
-    # One encoder backbone per camera (false: shared by cameras of the same size; other sizes get their own).
+    # One encoder backbone per camera; false = cameras of the same size share one.
     use_separate_rgb_encoder_per_camera: bool = False
-    # Channels per stage of the temporal U-Net over the trajectory (CPU-practical; the papers' U-Net is nearer (128, 256, 512)).
+    # Channels per stage of the temporal U-Net (the papers' is nearer (128, 256, 512)).
     down_dims: tuple[int, ...] = (64, 128, 256)
     # Width of the diffusion-timestep embedding.
     diffusion_step_embed_dim: int = 64
 
-    # "DDIM" (fast, deterministic with ddim_eta=0) or "DDPM".
+    # "DDIM" (fast; deterministic with ddim_eta=0) or "DDPM".
     noise_scheduler_type: str = "DDIM"
     # Forward-process (noising) steps in training.
     num_train_timesteps: int = 100
-    # Reverse (denoising) steps per plan; None = num_train_timesteps.
+    # Reverse (denoising) steps per plan, fewer = faster; None = num_train_timesteps.
     num_inference_steps: int | None = 10
     # DDIM stochasticity: 0 = deterministic, 1 = DDPM-like.
     ddim_eta: float = 0.0
-    # Scale of the initial and injected noise; < 1 samples closer to the modes.
+    # Scale of the initial and injected noise; below 1 samples closer to the modes.
     sampling_temperature: float = 1.0
-    # Replan from the previous plan shifted by the executed steps, re-noised to warm_start_timestep, with only the reverse steps from there; None = wherever the schedule allows it (default false).
+    # Continue the previous plan, re-noised to warm_start_timestep; None = wherever the schedule allows it.
     warm_start: bool | None = False
-    # Training timestep a warm start re-noises to; it runs the schedule's steps at or below it (default 39: t = 39, 29, 19, 9, i.e. 4 of the default 10 steps over 100).
+    # Timestep a warm start re-noises to; only the reverse steps at or below it run (lower = faster).
     warm_start_timestep: int = 39
-    # On the CPU, plan through frozen TorchScript graphs of the U-Net and value head (one built per input shape, about 1 s; a fifth faster; outputs equal to the eager module's within 1e-6); false = eager (default true).
+    # On the CPU, plan through frozen TorchScript graphs (faster, the same outputs).
     frozen_inference: bool = True
-    # Plans drawn per planning step in one batch (the observation is encoded once); ranked or filtered before one runs (default 1; diffuser: None = 16 with a value head, else 1).
+    # Plans drawn per planning step in one batch, ranked by a value head, checked by the filters.
     num_candidates: int | None = 1
     # Explicit checks on the candidates (--policy.feasibility.*); all off by default.
     feasibility: FeasibilityConfig = field(default_factory=FeasibilityConfig)
-    # Filled by validate_features: dataset labels used as conditions (see take_condition_feature).
+    # Filled from the dataset: the labels used as conditions; leave unset.
     condition_features: dict[str, PolicyFeature] | None = None
 
-    # A planned-state dimension whose range in the training data (max - min, in the feature's units) is below this is constant: the planner always sees its training value there, whatever is observed (LeRobot's normaliser would turn a change into ~1e6) (default 1e-6).
+    # State dims whose range in the data is below this (their units) keep their training value.
     constant_state_floor: float = 1e-6
-    # Observed states are clamped to the training range widened by this fraction of it on each side before they reach the network, and the plan record says when; None = no clamp (default 0.5).
+    # Clamp observed states to the training range widened by this fraction of it; None = no clamp.
     state_clamp_margin: float | None = 0.5
-
-    # Plan from a filtered state: gain x observed + (1 - gain) x the previous plan's prediction of the current state, in (0, 1], the estimate kept in the observation history in place of the reading; None = the observed state as it is (default None).
+    # Plan from gain x observed + (1 - gain) x the last plan's forecast, in (0, 1]; None = as observed.
     state_filter_gain: float | None = None
 
-    # Returns-to-go feature (written by lerobot-diffuser-label-returns) that trains the value head.
+    # Returns-to-go label (from lerobot-diffuser-label-returns) that trains the value head.
     value_key: str = "observation.return_to_go"
-    # Channels of the value head (two residual stages of value_hidden_dim / 2 and value_hidden_dim).
+    # Channels of the value head (stages of value_hidden_dim / 2 and value_hidden_dim).
     value_hidden_dim: int = 128
 
-    # Zero loss on actions and planned states padded past the episode end (LeRobot repeats the last frame there, which a demonstration records before its final action; learning the copies makes plans stop short of the goal) (default true).
+    # No loss on the copies LeRobot pads past an episode's end (they teach plans to stop short).
     do_mask_loss_for_padding: bool = True
 
-    # Decay per optimiser step of the weight average that plans (both papers: 0.995); 0 or None = plan with the trained weights (default 0.995).
+    # Decay per optimiser step of the weight average that plans (papers: 0.995); 0 or None = off.
     ema_decay: float | None = 0.995
-    # Optimiser steps during which the average copies the weights before it starts averaging (Janner et al.'s step_start_ema; default 2000).
+    # Steps during which the average copies the weights (Janner et al.'s step_start_ema).
     ema_start_step: int = 2000
-    # Which training timesteps the reverse steps visit: "trailing" starts from pure noise at t = num_train_timesteps - 1; diffusers' "leading" starts at 90 of 100 (default "trailing").
+    # Timesteps the reverse steps visit: "trailing" (from pure noise), "leading" or "linspace".
     timestep_spacing: str = "trailing"
 
     def __post_init__(self):
@@ -286,7 +284,7 @@ class PlannerConfig(DiffusionConfig):
     @property
     def observation_delta_indices(self) -> list:
         # History for conditioning, then the planned window. LeRobot gives every `observation.*` key
-        # these indices (LeRobot issue 2794); `delta_indices_for` narrows them per feature.
+        # these indices; `delta_indices_for` narrows them per feature.
         return list(range(1 - self.n_obs_steps, self.horizon))
 
     def delta_indices_for(self, key: str, feature: dict) -> list | None:

@@ -1,22 +1,20 @@
 """Frozen TorchScript graphs of the planners' networks, for planning on the CPU.
 
-A plan calls the temporal U-Net once per denoising step on every candidate at once (16 x 2 rows
-for Decision Diffuser with guidance), and on this project's CPUs that call is most of a plan. A
-graph traced once per input shape and frozen (`torch.jit.trace` + `torch.jit.freeze` +
+A plan calls the temporal U-Net once per denoising step on every candidate at once (twice as many
+rows for Decision Diffuser with guidance), and on a CPU that call is most of a plan. A graph traced
+once per input shape and frozen (`torch.jit.trace` + `torch.jit.freeze` +
 `torch.jit.optimize_for_inference`: weights folded in as constants, oneDNN convolutions with
-pre-packed weights) runs the same U-Net about 20% faster here and builds in about a second; its
-outputs equal the eager module's within 1e-6 (relative). Why not `torch.compile`, which PyTorch
-recommends instead: measured on the 2-core dev machine it took 121 s to compile LeRobot's U-Net
-and the result was slower than eager (41 ms against 34 ms for 16 candidates).
+pre-packed weights) runs the same U-Net faster and builds in about a second; its outputs equal the
+eager module's to float precision. `torch.compile`, which PyTorch recommends instead, compiles for
+minutes on a small CPU (docs/speed.md has the measurements).
 
 Used only where it is safe: CPU tensors, the module in eval mode, no autograd (value guidance
 differentiates through the value head and runs it eagerly), tensors only. A graph belongs to one
 input shape and one version of the weights (any in-place update of a parameter, as loading a
 state dict or the weight average does, makes a new one). Reading the weights' versions walks the
-module tree (about 1 ms for the U-Net on this machine, against a 14 ms call), so inside `one_plan()`
-(which `PlannerPolicy.plan` enters: a plan updates no weights) each module's is read once. If
-tracing fails, or a future PyTorch drops these deprecated functions, the module runs eagerly from
-then on (one warning line).
+module tree, a noticeable share of a U-Net call, so inside `one_plan()` (which `PlannerPolicy.plan`
+enters: a plan updates no weights) each module's is read once. If tracing fails, or a future
+PyTorch drops these deprecated functions, the module runs eagerly from then on (one warning line).
 """
 
 from __future__ import annotations

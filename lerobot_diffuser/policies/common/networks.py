@@ -62,9 +62,8 @@ class ValueHead(nn.Module):
     again at the output MLP. Its gradient guides sampling and its value at t = 0 ranks candidates.
 
     Like the reference's, it sees the trajectory and t only (the current state is inpainted at step
-    0). Given the observation embedding as well, it learned to read the return off the observation,
-    which the sampler cannot change: its gradient with respect to the plan was ~3e-4 per entry on
-    PushT, leaving guidance and ranking inert.
+    0): a head that also read the observation could read the return off it, which the sampler cannot
+    change, and its gradient with respect to the plan would leave guidance and ranking inert.
     """
 
     @classmethod
