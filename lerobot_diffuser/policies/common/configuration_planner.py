@@ -1,5 +1,6 @@
 """What both planners can set: a `DiffusionConfig` (LeRobot's visual encoder, U-Net and scheduler
-fields, documented there) plus the fields that trajectory planning adds.
+fields, documented there) plus the fields that trajectory planning adds. The two inherited fields
+no planner reads, `compile_model` and `compile_mode` (torch.compile's), are refused when set.
 
 Not registered as a policy type itself; `DiffuserConfig` and `DecisionDiffuserConfig` are.
 """
@@ -116,6 +117,12 @@ class PlannerConfig(DiffusionConfig):
                 f"--policy.compile_model=true is not supported by {self.type}: it does not torch.compile its "
                 "networks (on the CPU it plans through frozen TorchScript graphs, --policy.frozen_inference). "
                 "Pass --policy.compile_model=false (the default)."
+            )
+        if self.compile_mode != DiffusionConfig.compile_mode:
+            # Also inherited, and read only by that torch.compile call: every other inherited field is used.
+            raise ValueError(
+                f"--policy.compile_mode={self.compile_mode} is not used by {self.type}: it is torch.compile's mode, and "
+                f"{self.type} does not torch.compile its networks. Leave it at {DiffusionConfig.compile_mode} (the default)."
             )
         if self.n_action_steps is not None and self.n_action_steps > self.horizon:
             raise ValueError(
