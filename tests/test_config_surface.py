@@ -56,3 +56,30 @@ def test_inherited_fields_we_do_not_read_are_refused_in_one_line(policy_type, na
     with pytest.raises(ConfigValidationError, match=rf"--policy\.{name}=") as parsed:
         draccus.parse(config_class, args=[f"--{name}={flag}"], exit_on_error=False)
     assert "\n" not in str(parsed.value)
+
+
+@pytest.mark.parametrize("policy_type", sorted(CONFIGS))
+def test_a_checkpoint_of_an_earlier_release_loads_where_its_removed_fields_kept_their_default(policy_type, tmp_path, capsys):
+    """config.json of a release that still had the removed fields, at their defaults: it loads as the
+    same config; one of them at another value asked for behaviour that is gone: one line, the commit."""
+    import json
+
+    from lerobot.configs.policies import PreTrainedConfig
+
+    from lerobot_diffuser.policies.common.configuration_planner import LAST_COMMIT_WITH_REMOVED_FIELDS, REMOVED_FIELDS
+
+    current = CONFIGS[policy_type](device="cpu")
+    saved = draccus.encode(current)
+    saved["type"] = policy_type
+    (tmp_path / "old").mkdir()
+    (tmp_path / "old" / "config.json").write_text(json.dumps({**saved, **REMOVED_FIELDS}))
+    loaded = PreTrainedConfig.from_pretrained(tmp_path / "old")
+    assert type(loaded) is CONFIGS[policy_type] and loaded.horizon == current.horizon
+
+    (tmp_path / "changed").mkdir()
+    (tmp_path / "changed" / "config.json").write_text(json.dumps({**saved, **REMOVED_FIELDS, "open_loop_actions": True}))
+    with pytest.raises(SystemExit) as exit_:
+        PreTrainedConfig.from_pretrained(tmp_path / "changed")
+    last = capsys.readouterr().err.strip().splitlines()[-1]
+    assert exit_.value.code == 2 and last.startswith("error: --open_loop_actions=true: this setting was removed")
+    assert LAST_COMMIT_WITH_REMOVED_FIELDS in last

@@ -18,7 +18,7 @@ So the fix sits where the message is dropped, scoped to what is ours:
 - `decode_dataclass`, for a class of this package, re-raises its own `ValueError` as a
   `ConfigValidationError` (a `DecodingError` that carries the message and passes unchanged through
   draccus's nested decoding), names missing required flags, and turns a field value that does not
-  parse (`--policy.open_loop_actions=maybe`; in `lerobot-train` draccus's union around `--policy`
+  parse (`--policy.train_value=maybe`; in `lerobot-train` draccus's union around `--policy`
   printed it as a block under "Could not decode the value into any of the given types" and exited
   1) into a sentence naming the flag, the type expected and the default; any other class is
   decoded by draccus as it was;
@@ -187,6 +187,7 @@ def _decode_dataclass(cls, values, path=()):
         return _draccus_decode_dataclass(cls, values, path)
     path = tuple(path)
     if isinstance(values, dict):
+        values = _without_removed_fields(typing.get_origin(cls) or cls, values, path)
         _check_required_fields(cls, values, path)
     try:
         return _draccus_decode_dataclass(cls, values, path)
@@ -204,6 +205,30 @@ def _decode_dataclass(cls, values, path=()):
         if type(error) is ParsingError and isinstance(error.__cause__, ValueError):
             raise ConfigValidationError(path, str(error.__cause__)) from error.__cause__
         raise
+
+
+def _without_removed_fields(cls, values: dict, path: tuple[str, ...]) -> dict:
+    """A config of an earlier release (a checkpoint's config.json) may hold fields this release
+    removed (`cls.removed_fields`: name -> the default they had). At that default the field changed
+    nothing and is dropped; any other value asked for behaviour that is gone: one line, with the
+    commit that still has it."""
+    removed = getattr(cls, "removed_fields", None)
+    if not removed or not any(name in values for name in removed):
+        return values
+    from lerobot_diffuser.policies.common.configuration_planner import LAST_COMMIT_WITH_REMOVED_FIELDS
+
+    kept = dict(values)
+    for name, default in removed.items():
+        if name not in kept:
+            continue
+        value = kept.pop(name)
+        if value != default and not (isinstance(value, str) and value.lower() == str(default).lower()):
+            raise ConfigValidationError(
+                path, f"{_flag((*path, name))}={_shown(value)}: this setting was removed from {cls.__name__} after commit "
+                f"{LAST_COMMIT_WITH_REMOVED_FIELDS} (its experiment was not adopted); drop it, or check out "
+                f"{LAST_COMMIT_WITH_REMOVED_FIELDS} to run a config or checkpoint that sets it."
+            )
+    return kept
 
 
 def _unparsed_field_message(cls, path: tuple[str, ...], values, error: DecodingError) -> str:

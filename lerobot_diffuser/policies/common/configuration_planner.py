@@ -6,6 +6,7 @@ Not registered as a policy type itself; `DiffuserConfig` and `DecisionDiffuserCo
 """
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 from lerobot.configs import FeatureType, NormalizationMode, PolicyFeature
 from lerobot.policies.diffusion.configuration_diffusion import DiffusionConfig
@@ -18,9 +19,26 @@ from lerobot_diffuser.returns import RETURN_CONDITION_KEYS
 RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
 
 
+# Fields that earlier releases had (their experiments were not adopted), with the value they
+# defaulted to: a checkpoint saved before their removal still loads where it holds that value;
+# any other value is refused in one line (the behaviour it asked for no longer exists).
+REMOVED_FIELDS: dict[str, object] = {
+    "open_loop_actions": False,
+    "inverse_dynamics_lookahead": 1,
+    "inverse_dynamics_next_state_noise": 0.0,
+    "inverse_dynamics_state_noise_units": "state",
+    "inverse_dynamics_state_noise_fraction": 1.0,
+    "state_filter_velocity_gain": None,
+    "state_filter_environment_gain": None,
+}
+LAST_COMMIT_WITH_REMOVED_FIELDS = "45f34ed"
+
+
 @dataclass
 class PlannerConfig(DiffusionConfig):
     """Fields shared by `diffuser` and `decision_diffuser` (documented in each subclass)."""
+
+    removed_fields: ClassVar[dict[str, object]] = REMOVED_FIELDS
 
     # Frames of camera / state history encoded for conditioning, the current one last.
     n_obs_steps: int = 2
