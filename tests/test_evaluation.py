@@ -226,3 +226,13 @@ def test_episodes_in_several_processes_give_the_same_artifact(reach_checkpoint, 
     refused = run_in_process("lerobot-diffuser-eval", *eval_args(reach_checkpoint, tmp_path / "x", "--workers=2",
                               "--rerun=true"))
     assert refused.returncode == 2 and "--rerun=true writes one recording" in refused.stderr.strip().splitlines()[-1]
+
+
+def test_lerobot_eval_steps_two_async_robosuite_envs(reach_checkpoint, tmp_path):
+    """`lerobot-eval --eval.batch_size=2` with LeRobot's default async vector env (forkserver processes):
+    our env config pickles into them and registers its gym ids there."""
+    out = tmp_path / "lerobot_eval"
+    run_cli("lerobot-eval", f"--policy.path={reach_checkpoint / 'checkpoints' / 'last' / 'pretrained_model'}", *ENV,
+            "--env.episode_length=10", "--eval.n_episodes=2", "--eval.batch_size=2", "--policy.device=cpu",
+            f"--output_dir={out}")
+    assert json.loads((out / "eval_info.json").read_text())["overall"]["n_episodes"] == 2

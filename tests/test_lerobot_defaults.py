@@ -13,7 +13,7 @@ default or switch on, each run through our planners at least once (tiny), or ref
 | `--dataset.episodes` | all | a subset: trains on those frames only | the same |
 | `--policy.compile_model` / `--policy.compile_mode` | false / reduce-overhead (inherited from Diffusion Policy) | either set is refused in one line (our planners do not torch.compile; `--policy.frozen_inference` serves CPU planning) | `test_compile_model_is_refused_in_one_line`, `tests/test_config_surface.py` |
 | `--resume` | false | true continues from the saved step | `tests/test_train_eval_cli.py::test_train_resume_and_eval` |
-| `--eval.batch_size` | 0 = auto (1 on 2 cores) | > 1: one plan, warm start and state filter per env, kept apart | `test_vector_envs_keep_each_envs_plan_apart`, `test_lerobot_eval_with_two_envs` |
+| `--eval.batch_size`, `--eval.use_async_envs` | 0 = auto (1 on 2 cores), async | > 1: one plan, warm start and state filter per env, kept apart; our robosuite env in LeRobot's async (forkserver) envs | `test_vector_envs_keep_each_envs_plan_apart`, `test_lerobot_eval_with_two_envs`, `tests/test_evaluation.py::test_lerobot_eval_steps_two_async_robosuite_envs` |
 | `--dataset.eval_split`, `--eval_steps` | 0 | held-out loss: works (LeRobot's own path) | not run here |
 | `--dataset.streaming` | false | not supported offline: LeRobot's streaming dataset reads the Hub | not run here |
 
