@@ -17,8 +17,8 @@ Scope: `install()` wraps `DatasetReader.__init__`; a reader whose delta timestam
 one of our planners (`training_windows.PlannerWindows`) becomes a `OneColumnReader`, a module-level
 subclass with the one-column query (a class pickle finds again by name, so the reader survives the
 spawned DataLoader workers of `lerobot-train`; a method bound to the instance did not). Every other
-reader, Diffusion Policy's included, keeps LeRobot's method, unless `LEROBOT_DIFFUSER_FAST_QUERIES=1` is set (the documented opt-in: the same samples, about
-10x faster loading for any policy). A query the fast path cannot answer falls back to LeRobot's,
+reader, Diffusion Policy's included, keeps LeRobot's method, unless `LEROBOT_DIFFUSER_FAST_QUERIES=1`
+is set (the documented opt-in: the same samples, about 10x faster loading for any policy). A query the fast path cannot answer falls back to LeRobot's,
 with one warning naming why; `QUERY_COUNTS` says which path ran (the tests assert it).
 """
 

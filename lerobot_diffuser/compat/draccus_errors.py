@@ -209,14 +209,13 @@ def _decode_dataclass(cls, values, path=()):
 
 def _without_removed_fields(cls, values: dict, path: tuple[str, ...]) -> dict:
     """A config of an earlier release (a checkpoint's config.json) may hold fields this release
-    removed (`cls.removed_fields`: name -> the default they had). At that default the field changed
+    removed (`cls.removed_fields`: name -> the default they had, up to commit `cls.removed_fields_commit`). At that default the field changed
     nothing and is dropped; any other value asked for behaviour that is gone: one line, with the
     commit that still has it."""
     removed = getattr(cls, "removed_fields", None)
     if not removed or not any(name in values for name in removed):
         return values
-    from lerobot_diffuser.policies.common.configuration_planner import LAST_COMMIT_WITH_REMOVED_FIELDS
-
+    commit = getattr(cls, "removed_fields_commit", "an earlier commit")
     kept = dict(values)
     for name, default in removed.items():
         if name not in kept:
@@ -225,8 +224,8 @@ def _without_removed_fields(cls, values: dict, path: tuple[str, ...]) -> dict:
         if value != default and not (isinstance(value, str) and value.lower() == str(default).lower()):
             raise ConfigValidationError(
                 path, f"{_flag((*path, name))}={_shown(value)}: this setting was removed from {cls.__name__} after commit "
-                f"{LAST_COMMIT_WITH_REMOVED_FIELDS} (its experiment was not adopted); drop it, or check out "
-                f"{LAST_COMMIT_WITH_REMOVED_FIELDS} to run a config or checkpoint that sets it."
+                f"{commit} (its experiment was not adopted); drop it, or check out {commit} to run a config or "
+                "checkpoint that sets it."
             )
     return kept
 

@@ -39,6 +39,7 @@ class PlannerConfig(DiffusionConfig):
     """Fields shared by `diffuser` and `decision_diffuser` (documented in each subclass)."""
 
     removed_fields: ClassVar[dict[str, object]] = REMOVED_FIELDS
+    removed_fields_commit: ClassVar[str] = LAST_COMMIT_WITH_REMOVED_FIELDS
 
     # Frames of camera / state history encoded for conditioning, the current one last.
     n_obs_steps: int = 2
