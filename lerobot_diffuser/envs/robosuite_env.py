@@ -188,6 +188,9 @@ class RobosuiteGymEnv(gym.Env):
         self.observation_space = spaces.Dict(obs_spaces)
         self._n_collisions = 0
         self._frames: dict[str, np.ndarray] = {}
+        # False leaves the cameras out of reset/step observations (a caller that steps several times per
+        # frame, such as the simulated robot, renders once with `frames()`).
+        self.render_frames = True
 
     # ---- gymnasium API ----------------------------------------------------------------------
 
@@ -243,10 +246,14 @@ class RobosuiteGymEnv(gym.Env):
         if self.privileged_state:
             obs["environment_state"] = self._environment_state.copy()
         self._frames = {}
-        if self.obs_type == "pixels_agent_pos":
-            self._frames = {cam: self._render(cam) for cam in self.camera_names}
-            obs["pixels"] = dict(self._frames)
+        if self.obs_type == "pixels_agent_pos" and self.render_frames:
+            obs["pixels"] = self.frames()
         return obs
+
+    def frames(self) -> dict[str, np.ndarray]:
+        """Each observed camera's frame of the scene as it is now."""
+        self._frames = {cam: self._render(cam) for cam in self.camera_names}
+        return dict(self._frames)
 
     def _render(self, camera: str) -> np.ndarray:
         if self._camera is None:
