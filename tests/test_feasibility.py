@@ -100,6 +100,9 @@ def test_no_feasible_candidate_falls_back_and_says_so(pusht_state_dataset):
     assert all(not v[0].feasible and "planned position" in v[0].reason for v in record.verdicts[0])
     violations = [max(0, -record.candidate_states[0, n, :, :2].min(), record.candidate_states[0, n, :, :2].max() - 1) for n in range(4)]
     assert record.chosen_index[0] == int(np.argmin(violations))
+    assert policy.notices.said[-1] == (
+        "diffuser: no candidate plan passed the feasibility filters; ran the least-violating fallback (--policy.feasibility.fallback)"
+    )
 
     policy.config.feasibility = FeasibilityConfig(
         workspace_low=[0, 0], workspace_high=[1, 1], workspace_dims=[0, 1], fallback="hold", hold_action=[7.0, 9.0]
@@ -123,6 +126,7 @@ def test_latency_budget_selects_among_what_was_checked(pusht_state_dataset):
     checked = [len(v) > 0 for v in record.verdicts[0]]
     assert checked == [True, True] + [False] * 6  # the first group is always checked
     assert record.chosen_index[0] in (0, 1)
+    assert policy.notices.said[-1].startswith("diffuser: a plan ran out of its latency budget of 0 ms (took ")
 
 
 def test_a_new_filter_is_one_registered_class(monkeypatch):

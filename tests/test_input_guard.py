@@ -82,6 +82,11 @@ def test_a_perturbed_constant_dimension_changes_nothing(policy_type, constant_di
     np.testing.assert_allclose(record.candidate_states, expected.candidate_states, atol=1e-5)
     np.testing.assert_allclose(record.candidate_actions, expected.candidate_actions, atol=1e-5)
     assert expected.input_corrections == {} and record.input_corrections == {OBS_ENV_STATE: [1]}
+    # An operator hears it on the console, once (policy.notices: operator_notices.py).
+    assert policy.notices.said == [
+        f"{policy_type}: {OBS_ENV_STATE} dims [1] were constant in the training data and are observed elsewhere; "
+        "the planner sees their training value"
+    ]
 
 
 def test_far_out_of_range_states_are_clamped_and_recorded(constant_dim_dataset):
@@ -92,6 +97,7 @@ def test_far_out_of_range_states_are_clamped_and_recorded(constant_dim_dataset):
     # Clamped to the training range widened by half of it on each side: 2.0 in MIN_MAX units.
     assert guarded[OBS_STATE][0, 0].item() == pytest.approx(2.0) and guarded[OBS_ENV_STATE][0, 0].item() == pytest.approx(2.0)
     assert _plan(policy, far).input_corrections == {OBS_STATE: [0], OBS_ENV_STATE: [0]}
+    assert [m.split(" observed")[0] for m in policy.notices.said] == [f"diffuser: {OBS_ENV_STATE} dims [0]", f"diffuser: {OBS_STATE} dims [0]"]
 
     unclamped, _ = _policy("diffuser", constant_dim_dataset, state_clamp_margin=None)
     guarded, changed = unclamped.state_guard.apply(far)

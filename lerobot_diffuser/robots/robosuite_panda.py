@@ -37,6 +37,7 @@ from pathlib import Path
 import numpy as np
 from lerobot.robots.robot import Robot
 
+from lerobot_diffuser.operator_notices import OperatorNotices
 from lerobot_diffuser.robots.config_robosuite_panda import ACTION_KEYS, STATE_KEYS, RobosuitePandaConfig
 
 logger = logging.getLogger(__name__)
@@ -60,6 +61,7 @@ class RobosuitePanda(Robot):
         self._period = 1.0 / config.control_freq
         self.scene_index = -1
         self.scene_results: list[dict] = []
+        self.notices = OperatorNotices(self.name)
 
     # ---- features ----------------------------------------------------------------------------
 
@@ -110,6 +112,7 @@ class RobosuitePanda(Robot):
             self._env.frames()  # the renderer starts here, as a camera does on connect, not in the first control period
         CONNECTED[self.config.id] = self
         self.commands_received = 0
+        self.position_targets_received = 0
         self.held_ticks_total = 0
         self.ticks_total = 0
         self._command_times: list[float] = []
@@ -128,6 +131,7 @@ class RobosuitePanda(Robot):
         summary = {
             "summary": True, "task": self.config.task, "scenes": len(self.scene_results),
             "successes": sum(r["success"] for r in self.scene_results), "commands": self.commands_received,
+            "position_targets": self.position_targets_received,
             "ticks": self.ticks_total, "held_ticks": self.held_ticks_total,
             "command_rate_hz": rate, "control_freq": self.config.control_freq,
         }
@@ -150,7 +154,7 @@ class RobosuitePanda(Robot):
         self._physics_time: float | None = None  # the wall-clock time the physics has reached
         self._phase, self._phase_start = "episode", None
         self._scene = {"scene": self.scene_index, "seed": self.config.seed + self.scene_index, "success": False,
-                       "first_success_s": None, "collision_ticks": 0, "ticks": 0, "held_ticks": 0}
+                       "first_success_s": None, "collision_ticks": 0, "ticks": 0, "held_ticks": 0, "commands": 0}
 
     def _end_scene(self) -> None:
         if self._scene["ticks"] == 0:  # a scene nobody acted in (disconnected as it appeared)
@@ -185,8 +189,15 @@ class RobosuitePanda(Robot):
         """Run a held tick for every whole control period that has passed with no command."""
         if self._physics_time is None:  # the scene's clock starts with its first observation
             self._physics_time = now
+        held = 0
         while now - self._physics_time >= self._period:
             self._tick(None)
+            held += 1
+        if held:
+            self.notices.note(
+                "held", f"the arm held still for {held} control tick(s) with no command (a command is due every "
+                f"{1e3 * self._period:.0f} ms at --robot.control_freq={self.config.control_freq})", count=held,
+            )
 
     def _tick(self, command: np.ndarray | None) -> None:
         self._physics_time += self._period
@@ -259,8 +270,12 @@ class RobosuitePanda(Robot):
             # A controller faster than the arm: the arm takes one command per control period, as hardware does.
             time.sleep(self._physics_time - now - self._period)
         self._tick(command)
-        self.commands_received += 1
-        self._command_times.append(now)
+        if keys == set(ACTION_KEYS):  # the control rate is the policy's; position targets are LeRobot's return to start
+            self.commands_received += 1
+            self._scene["commands"] += 1
+            self._command_times.append(now)
+        else:
+            self.position_targets_received += 1
         return dict(zip(ACTION_KEYS, command.tolist(), strict=True))
 
     # ---- helpers -----------------------------------------------------------------------------

@@ -26,6 +26,7 @@ from lerobot_diffuser.feasibility.collision import MujocoScene
 from lerobot_diffuser.feasibility.filters import CandidateBatch
 from lerobot_diffuser.plan_record import PlanRecord, path_disagreement, score_disagreement
 from lerobot_diffuser.feasibility.selection import build_filters, select
+from lerobot_diffuser.operator_notices import OperatorNotices, note_plan
 from lerobot_diffuser.policies.common import inference_graph
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.ema import WeightAverage
@@ -97,6 +98,8 @@ class PlannerPolicy(PreTrainedPolicy):
         self.last_plan: PlanRecord | None = None
         self._collision_scene = None
         self._queues: dict[str, deque] = {}
+        # Clamped inputs, fallbacks and missed latency budgets, said on the console (rate-limited) as they happen.
+        self.notices = OperatorNotices(config.type)
         self.reset()
 
     def make_model(self, config: PlannerConfig) -> nn.Module:
@@ -130,6 +133,7 @@ class PlannerPolicy(PreTrainedPolicy):
         self._queues = {key: deque(maxlen=self.config.n_obs_steps) for key in self._observation_keys}
         self._queues[ACTION] = deque(maxlen=self.config.n_action_steps)
         self.last_plan = None
+        self.notices.reset()
 
     def _warm_start_init(self, batch_size: int) -> Tensor | None:
         """The previous chosen plan advanced by the steps executed since, its last step held to fill
@@ -294,6 +298,7 @@ class PlannerPolicy(PreTrainedPolicy):
             "filter": 1e3 * filter_s,
             "total": 1e3 * (t_end - t_start),
         }
+        note_plan(self.notices, self.last_plan, self.state_guard.constant_dims, feasibility.latency_budget_ms)
         self._executed_normalised = executed
         self._chosen_states_normalised = candidates.states[rows, chosen]  # (B, H, S)
         self._chosen_trajectory = candidates.trajectories[rows, chosen]  # (B, H, D)

@@ -1,0 +1,167 @@
+"""From a checkpoint to a robot, rehearsed on the simulated arm (`--robot.type=robosuite_panda`):
+record with LeRobot's own `lerobot-record` and the scripted teleoperator, train both planners on
+that recording with `lerobot-train`, and run each checkpoint with `lerobot-rollout` for a few
+seconds. And what the arm does with time: a late command costs held ticks, a controller faster than
+the arm is slowed to it, scenes reset on the recorder's schedule, bad actions are refused by name."""
+
+import json
+import time
+
+import numpy as np
+import pytest
+from cli_helpers import TINY_POLICY_FLAGS, run_cli
+
+from lerobot_diffuser.robots import RobosuiteExpert, RobosuiteExpertConfig, RobosuitePanda, RobosuitePandaConfig
+
+FPS = 20
+EPISODE_S, RESET_S = 3.0, 1.0
+
+
+def _log(path):
+    lines = [json.loads(line) for line in path.read_text().splitlines()]
+    return [line for line in lines if not line.get("summary")], next(line for line in lines if line.get("summary"))
+
+
+@pytest.fixture(scope="module")
+def recording(tmp_path_factory):
+    """Two episodes recorded by lerobot-record: the scripted expert operating the simulated arm."""
+    base = tmp_path_factory.mktemp("robot")
+    root, log = base / "sim_reach", base / "record.jsonl"
+    run_cli(
+        "lerobot-record", "--robot.type=robosuite_panda", "--robot.id=sim", f"--robot.episode_time_s={EPISODE_S}",
+        f"--robot.reset_time_s={RESET_S}", f"--robot.log_path={log}", "--teleop.type=robosuite_expert",
+        "--dataset.repo_id=local/sim_reach", f"--dataset.root={root}", f"--dataset.fps={FPS}",
+        f"--dataset.episode_time_s={EPISODE_S}", f"--dataset.reset_time_s={RESET_S}", "--dataset.num_episodes=2",
+        "--dataset.single_task=reach the target", "--dataset.push_to_hub=false", "--play_sounds=false",
+    )
+    return root, log
+
+
+def test_lerobot_record_on_the_simulated_arm_records_one_scene_per_episode(recording):
+    from lerobot.datasets import LeRobotDataset
+
+    root, log = recording
+    dataset = LeRobotDataset("local/sim_reach", root=root)
+    assert dataset.num_episodes == 2 and dataset.fps == FPS
+    assert set(dataset.meta.camera_keys) == {"observation.images.agentview"}
+    assert dataset.meta.features["observation.state"]["names"][:3] == ["eef_x.pos", "eef_y.pos", "eef_z.pos"]
+    assert "observation.environment_state" not in dataset.meta.features  # a robot has no such sensor
+    for episode in range(2):
+        start, end = (int(dataset.meta.episodes[episode][k]) for k in ("dataset_from_index", "dataset_to_index"))
+        states = np.stack([dataset.hf_dataset[i]["observation.state"].numpy() for i in range(start, end)])
+        # Each episode starts in a fresh scene: the gripper on the near side of the wall (x < -0.1 m) ...
+        assert states[0, 0] < -0.1, states[0, :3]
+        # ... and the scene never resets inside it (a reset would teleport the gripper by > 10 cm).
+        assert np.abs(np.diff(states[:, :3], axis=0)).max() < 0.03
+    scenes, summary = _log(log)
+    assert [s["scene"] for s in scenes] == [0, 1] and summary["scenes"] == 2
+    assert all(s["success"] for s in scenes), scenes  # the expert reaches the target in 3 s
+
+
+@pytest.fixture(scope="module")
+def checkpoints(recording, tmp_path_factory):
+    """Each planner trained for two steps on the recording (Decision Diffuser on its return labels)."""
+    root, _ = recording
+    base = tmp_path_factory.mktemp("robot_train")
+    labelled = base / "sim_reach_rtg"
+    run_cli(
+        "lerobot-diffuser-label-returns", "--repo_id=local/sim_reach", f"--root={root}",
+        "--output_repo_id=local/sim_reach_rtg", f"--output_root={labelled}", "--reward.type=sparse_success",
+        "--reward.successful_episodes=[0,1]",
+    )
+    out = {}
+    for policy_type, repo_id, data in (("diffuser", "local/sim_reach", root), ("decision_diffuser", "local/sim_reach_rtg", labelled)):
+        run_cli(
+            "lerobot-train", f"--policy.type={policy_type}", f"--dataset.repo_id={repo_id}", f"--dataset.root={data}",
+            "--policy.push_to_hub=false", "--steps=2", "--batch_size=4", "--save_freq=2", "--wandb.enable=false",
+            "--num_workers=0",  # LeRobot's default workers on a recording like this one: tests/test_user_datasets.py (so101)
+            f"--output_dir={base / policy_type}", *TINY_POLICY_FLAGS,
+        )
+        out[policy_type] = base / policy_type / "checkpoints" / "last" / "pretrained_model"
+    return out
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, checkpoints, tmp_path):
+    log = tmp_path / "rollout.jsonl"
+    duration = 5
+    result = run_cli(
+        "lerobot-rollout", "--strategy.type=base", f"--policy.path={checkpoints[policy_type]}",
+        "--robot.type=robosuite_panda", f"--robot.log_path={log}", f"--fps={FPS}", f"--duration={duration}",
+        "--task=reach the target", "--play_sounds=false",
+        # LeRobot's return to the initial position (3 s of .pos targets) runs once, for the diffuser.
+        f"--return_to_initial_position={'true' if policy_type == 'diffuser' else 'false'}",
+    )
+    scenes, summary = _log(log)
+    assert "Rollout finished" in result.stderr + result.stdout
+    # Commands reached the arm at about the configured rate and never faster than it runs.
+    assert summary["commands"] >= 0.5 * FPS * duration, summary
+    assert summary["command_rate_hz"] <= 1.05 * FPS, summary
+    assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
+    assert (summary["position_targets"] > 0) == (policy_type == "diffuser")
+
+
+def _robot(tmp_path, **overrides) -> RobosuitePanda:
+    config = RobosuitePandaConfig(id=f"unit{time.monotonic_ns()}", camera_names="", calibration_dir=tmp_path, **overrides)
+    robot = RobosuitePanda(config)
+    robot.connect()
+    return robot
+
+
+def test_the_arm_keeps_the_wall_clock(tmp_path):
+    robot = _robot(tmp_path)
+    try:
+        observation = robot.get_observation()
+        assert list(observation) == list(robot.observation_features) and len(observation) == 8
+        robot.send_action({"dx.vel": 0.0, "dy.vel": 0.0, "dz.vel": 0.0, "gripper.pos": -1.0})
+        assert robot.ticks_total == 1 and robot.held_ticks_total == 0
+        time.sleep(3.5 / FPS)  # a plan that took 3.5 control periods: the arm held for the whole ones
+        robot.get_observation()
+        assert robot.held_ticks_total >= 2, robot.held_ticks_total
+        assert any("held still" in message for message in robot.notices.said)
+        # A controller sending as fast as it can is slowed to the arm's rate (after catching up the
+        # part-period the arm was behind, and at most one period ahead of the wall clock).
+        start = time.perf_counter()
+        for _ in range(10):
+            robot.send_action({"dx.vel": 0.1, "dy.vel": 0.0, "dz.vel": 0.0, "gripper.pos": -1.0})
+        assert time.perf_counter() - start >= 7 / FPS
+        with pytest.raises(ValueError, match=r"expected \['dx.vel', 'dy.vel', 'dz.vel', 'gripper.pos'\]"):
+            robot.send_action({"shoulder_pan.pos": 0.0})
+        with pytest.raises(ValueError, match="non-finite"):
+            robot.send_action({"dx.vel": float("nan"), "dy.vel": 0.0, "dz.vel": 0.0, "gripper.pos": -1.0})
+    finally:
+        robot.disconnect()
+    assert not robot.is_connected
+
+
+def test_scenes_follow_the_recorders_episode_and_reset_phases(tmp_path):
+    robot = _robot(tmp_path, episode_time_s=0.3, reset_time_s=0.2, log_path=str(tmp_path / "log.jsonl"))
+    expert = RobosuiteExpert(RobosuiteExpertConfig(robot_id=robot.config.id))
+    expert.connect()
+    try:
+        seen = []
+        start = time.perf_counter()
+        while time.perf_counter() - start < 1.2:
+            robot.get_observation()
+            robot.send_action(expert.get_action())
+            seen.append((time.perf_counter() - start, robot.scene_index))
+        # Episode 0.3 s, reset 0.2 s: scene 1 appears at the first observation at or after 0.5 s.
+        first_of_scene_1 = next(t for t, scene in seen if scene == 1)
+        assert 0.5 <= first_of_scene_1 < 0.5 + 2.5 / FPS, seen
+        assert robot.scene_index == 2 and len(expert.modes) == 3  # the expert drew a mode in each new scene
+    finally:
+        robot.disconnect()
+    scenes, summary = _log(tmp_path / "log.jsonl")
+    assert [s["seed"] for s in scenes] == [0, 1, 2] and summary["scenes"] == 3
+
+
+def test_the_scripted_teleoperator_names_the_robot_it_cannot_find():
+    expert = RobosuiteExpert(RobosuiteExpertConfig(robot_id="nobody"))
+    expert.connect()
+    with pytest.raises(RuntimeError, match=r"--robot.id='nobody'.*--robot.type=robosuite_panda"):
+        expert.get_action()
+
+
+def test_a_wrong_robot_setting_names_the_field_and_the_choices():
+    with pytest.raises(ValueError, match=r"--robot.task='Reach' is not a robosuite task; expected one of EdgeGrasp, Lift, ObstacleReach"):
+        RobosuitePandaConfig(task="Reach")
