@@ -165,3 +165,16 @@ def test_the_scripted_teleoperator_names_the_robot_it_cannot_find():
 def test_a_wrong_robot_setting_names_the_field_and_the_choices():
     with pytest.raises(ValueError, match=r"--robot.task='Reach' is not a robosuite task; expected one of EdgeGrasp, Lift, ObstacleReach"):
         RobosuitePandaConfig(task="Reach")
+
+
+@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
+def test_a_checkpoint_that_plans_on_simulator_state_is_refused_on_a_robot(policy_type, pusht_state_dataset):
+    from lerobot.utils.constants import OBS_ENV_STATE
+    from policy_helpers import current_observation, policy_and_batch
+
+    from lerobot_diffuser.errors import PolicyFeatureError
+
+    policy, batch, *_ = policy_and_batch(policy_type, pusht_state_dataset, batch_size=1)
+    robot_like = {k: v for k, v in current_observation(batch).items() if k != OBS_ENV_STATE}
+    with pytest.raises(PolicyFeatureError, match=rf"no `{OBS_ENV_STATE}`, which this {policy_type} checkpoint plans on .*lerobot-record"):
+        policy.select_action(robot_like)

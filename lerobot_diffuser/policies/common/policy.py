@@ -336,6 +336,20 @@ class PlannerPolicy(PreTrainedPolicy):
             score_disagreement=score_disagreement(scores),
         )
 
+    def check_observation_keys(self, batch: dict[str, Tensor]) -> None:
+        """An observation without a key this checkpoint plans on is refused, naming it: a robot
+        observes `observation.state` and its cameras, never the `observation.environment_state` of a
+        simulator, so a checkpoint trained with one cannot run on the other."""
+        missing = [key for key in self._observation_keys if key not in batch]
+        if missing:
+            raise PolicyFeatureError(
+                f"the observation has no {', '.join(f'`{k}`' for k in missing)}, which this {self.config.type} checkpoint "
+                f"plans on (trained with {', '.join(sorted(self._observation_keys))}; given "
+                f"{', '.join(sorted(k for k in batch if k.startswith('observation.'))) or 'nothing'}). A robot observes "
+                "`observation.state` and `observation.images.<camera>` only: train on data recorded from it "
+                "(lerobot-record), or map a camera of another name with --rename_map."
+            )
+
     def check_camera_shapes(self, batch: dict[str, Tensor]) -> None:
         """A camera frame of another size than the training data's is refused, naming both, unless
         `resize_shape` is set (LeRobot's encoder then resizes every frame to it, in training and here):
@@ -364,6 +378,7 @@ class PlannerPolicy(PreTrainedPolicy):
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
         """One action per call; replans every `n_action_steps` calls (receding horizon)."""
         batch = {key: value for key, value in batch.items() if key != ACTION}
+        self.check_observation_keys(batch)
         self.check_camera_shapes(batch)
         self._queues = populate_queues(self._queues, batch)
         if len(self._queues[ACTION]) == 0:
