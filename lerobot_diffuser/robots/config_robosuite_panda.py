@@ -46,6 +46,8 @@ class RobosuitePandaConfig(RobotConfig):
     reset_time_s: float = 0.0
     # A JSON-lines file that gets one line per scene (success, collisions, ticks the arm held for want of a command) and a summary at disconnect; None = the log only (default None).
     log_path: str | None = None
+    # Also write every command the arm executed, with its time in the scene (s), to log_path (benchmarks/bench_chunk_boundaries.py reads it) (default false).
+    log_commands: bool = False
 
     def __post_init__(self):
         super().__post_init__()

@@ -153,6 +153,7 @@ class RobosuitePanda(Robot):
         self._gripper = -1.0
         self._physics_time: float | None = None  # the wall-clock time the physics has reached
         self._phase, self._phase_start = "episode", None
+        self._scene_start = None
         self._scene = {"scene": self.scene_index, "seed": self.config.seed + self.scene_index, "success": False,
                        "first_success_s": None, "collision_ticks": 0, "ticks": 0, "held_ticks": 0, "commands": 0}
 
@@ -274,6 +275,9 @@ class RobosuitePanda(Robot):
             self.commands_received += 1
             self._scene["commands"] += 1
             self._command_times.append(now)
+            if self.config.log_commands:
+                self._scene_start = now if self._scene_start is None else self._scene_start
+                self._scene.setdefault("command_log", []).append([round(now - self._scene_start, 4), *command.tolist()])
         else:
             self.position_targets_received += 1
         return dict(zip(ACTION_KEYS, command.tolist(), strict=True))
