@@ -48,6 +48,15 @@ def test_the_internals_we_rely_on_keep_their_signatures():
         ],
         draccus_errors._draccus_class_source: [("some_dataclass", positional)],
     }
+    # lerobot_diffuser/async_server.py overrides these methods of LeRobot's policy server (our command only).
+    from lerobot.async_inference.policy_server import PolicyServer
+
+    expected.update({
+        PolicyServer._reset_server: [("self", positional)],
+        PolicyServer._enqueue_observation: [("self", positional), ("obs", positional)],
+        PolicyServer._predict_action_chunk: [("self", positional), ("observation_t", positional)],
+        PolicyServer._get_action_chunk: [("self", positional), ("observation", positional)],
+    })
     for function, parameters in expected.items():
         assert _parameters(function) == parameters, function.__qualname__
     # The private attributes read, and the reader's attributes the one-column query uses.
