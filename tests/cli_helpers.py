@@ -17,6 +17,8 @@ TINY_POLICY_FLAGS = [
     "--policy.vision_backbone=resnet18",
 ]
 
+# The simulated arm's recording of the tests (conftest.sim_recording): control rate, episode and reset seconds.
+SIM_FPS, SIM_EPISODE_S, SIM_RESET_S = 20, 3.0, 1.0
 
 # Our console scripts' entry points (pyproject.toml [project.scripts]): `run_cli` calls these in the
 # test's process, as the installed script does, unless `in_process=False`. A subprocess pays LeRobot's

@@ -26,3 +26,50 @@ def pusht_state_dataset(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("data") / "pusht_state"
     collect_and_label_pusht(root, episodes=3, max_steps=24, with_images=False)
     return root
+
+
+from cli_helpers import SIM_EPISODE_S, SIM_FPS, SIM_RESET_S  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def sim_recording(tmp_path_factory):
+    """Two episodes recorded by lerobot-record on the simulated arm (--robot.type=robosuite_panda) with
+    the scripted expert as teleoperator (--teleop.type=robosuite_expert): (dataset root, the arm's log)."""
+    from cli_helpers import run_cli
+
+    base = tmp_path_factory.mktemp("robot")
+    root, log = base / "sim_reach", base / "record.jsonl"
+    run_cli(
+        "lerobot-record", "--robot.type=robosuite_panda", "--robot.id=sim", f"--robot.episode_time_s={SIM_EPISODE_S}",
+        f"--robot.reset_time_s={SIM_RESET_S}", f"--robot.log_path={log}", "--teleop.type=robosuite_expert",
+        "--dataset.repo_id=local/sim_reach", f"--dataset.root={root}", f"--dataset.fps={SIM_FPS}",
+        f"--dataset.episode_time_s={SIM_EPISODE_S}", f"--dataset.reset_time_s={SIM_RESET_S}", "--dataset.num_episodes=2",
+        "--dataset.single_task=reach the target", "--dataset.push_to_hub=false", "--play_sounds=false",
+    )
+    return root, log
+
+
+@pytest.fixture(scope="session")
+def sim_checkpoints(sim_recording, tmp_path_factory):
+    """Each planner trained by lerobot-train for two steps on the recording (Decision Diffuser on its
+    return labels): {policy type: checkpoint folder}."""
+    from cli_helpers import TINY_POLICY_FLAGS, run_cli
+
+    root, _ = sim_recording
+    base = tmp_path_factory.mktemp("robot_train")
+    labelled = base / "sim_reach_rtg"
+    run_cli(
+        "lerobot-diffuser-label-returns", "--repo_id=local/sim_reach", f"--root={root}",
+        "--output_repo_id=local/sim_reach_rtg", f"--output_root={labelled}", "--reward.type=sparse_success",
+        "--reward.successful_episodes=[0,1]",
+    )
+    out = {}
+    for policy_type, repo_id, data in (("diffuser", "local/sim_reach", root), ("decision_diffuser", "local/sim_reach_rtg", labelled)):
+        run_cli(
+            "lerobot-train", f"--policy.type={policy_type}", f"--dataset.repo_id={repo_id}", f"--dataset.root={data}",
+            "--policy.push_to_hub=false", "--steps=2", "--batch_size=4", "--save_freq=2", "--wandb.enable=false",
+            "--num_workers=0",  # LeRobot's default workers on a recording like this one: tests/test_user_datasets.py (so101)
+            f"--output_dir={base / policy_type}", *TINY_POLICY_FLAGS,
+        )
+        out[policy_type] = base / policy_type / "checkpoints" / "last" / "pretrained_model"
+    return out

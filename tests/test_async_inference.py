@@ -22,7 +22,7 @@ import pytest
 import torch
 from cli_helpers import BIN, TINY_POLICY_FLAGS, run_cli
 
-FPS = 20
+from cli_helpers import SIM_FPS as FPS  # noqa: E402
 CONTEXT = SimpleNamespace(peer=lambda: "test-client")  # what a gRPC servicer method reads of its context
 
 
@@ -40,26 +40,6 @@ def async_server(tmp_path_factory):
         root.handlers[:] = saved[0]
         root.setLevel(saved[1])
     return async_server
-
-
-@pytest.fixture(scope="module")
-def checkpoint(tmp_path_factory) -> Path:
-    """A diffuser trained for two steps on two episodes that lerobot-record took of the scripted expert."""
-    base = tmp_path_factory.mktemp("async")
-    root = base / "sim_reach"
-    run_cli(
-        "lerobot-record", "--robot.type=robosuite_panda", "--robot.id=sim", "--robot.episode_time_s=3",
-        "--robot.reset_time_s=1", "--teleop.type=robosuite_expert", "--dataset.repo_id=local/sim_reach",
-        f"--dataset.root={root}", f"--dataset.fps={FPS}", "--dataset.episode_time_s=3", "--dataset.reset_time_s=1",
-        "--dataset.num_episodes=2", "--dataset.single_task=reach the target", "--dataset.push_to_hub=false",
-        "--play_sounds=false",
-    )
-    run_cli(
-        "lerobot-train", "--policy.type=diffuser", "--dataset.repo_id=local/sim_reach", f"--dataset.root={root}",
-        "--policy.push_to_hub=false", "--policy.device=cpu", "--steps=2", "--batch_size=4", "--num_workers=0",
-        "--save_freq=2", "--wandb.enable=false", f"--output_dir={base / 'train'}", *TINY_POLICY_FLAGS,
-    )
-    return base / "train" / "checkpoints" / "last" / "pretrained_model"
 
 
 @pytest.fixture(scope="module")
@@ -228,7 +208,8 @@ def _stop(process: subprocess.Popen, grace_s: float, done=lambda: False) -> None
 
 
 @pytest.mark.timeout(420)
-def test_a_planner_drives_the_simulated_arm_through_lerobots_async_inference(checkpoint, tmp_path):
+def test_a_planner_drives_the_simulated_arm_through_lerobots_async_inference(sim_checkpoints, tmp_path):
+    checkpoint = sim_checkpoints["diffuser"]  # trained on two episodes lerobot-record took of the scripted expert (conftest)
     port, log = _free_port(), tmp_path / "robot.jsonl"
     server_log, client_log = tmp_path / "server.log", tmp_path / "client.log"
     env = {**os.environ, "HF_HUB_OFFLINE": "1", "MUJOCO_GL": "egl"}

@@ -9,12 +9,11 @@ import time
 
 import numpy as np
 import pytest
-from cli_helpers import TINY_POLICY_FLAGS, run_cli
+from cli_helpers import SIM_FPS as FPS
+from cli_helpers import run_cli
 
 from lerobot_diffuser.robots import RobosuiteExpert, RobosuiteExpertConfig, RobosuitePanda, RobosuitePandaConfig
 
-FPS = 20
-EPISODE_S, RESET_S = 3.0, 1.0
 
 
 def _log(path):
@@ -22,25 +21,10 @@ def _log(path):
     return [line for line in lines if not line.get("summary")], next(line for line in lines if line.get("summary"))
 
 
-@pytest.fixture(scope="module")
-def recording(tmp_path_factory):
-    """Two episodes recorded by lerobot-record: the scripted expert operating the simulated arm."""
-    base = tmp_path_factory.mktemp("robot")
-    root, log = base / "sim_reach", base / "record.jsonl"
-    run_cli(
-        "lerobot-record", "--robot.type=robosuite_panda", "--robot.id=sim", f"--robot.episode_time_s={EPISODE_S}",
-        f"--robot.reset_time_s={RESET_S}", f"--robot.log_path={log}", "--teleop.type=robosuite_expert",
-        "--dataset.repo_id=local/sim_reach", f"--dataset.root={root}", f"--dataset.fps={FPS}",
-        f"--dataset.episode_time_s={EPISODE_S}", f"--dataset.reset_time_s={RESET_S}", "--dataset.num_episodes=2",
-        "--dataset.single_task=reach the target", "--dataset.push_to_hub=false", "--play_sounds=false",
-    )
-    return root, log
-
-
-def test_lerobot_record_on_the_simulated_arm_records_one_scene_per_episode(recording):
+def test_lerobot_record_on_the_simulated_arm_records_one_scene_per_episode(sim_recording):
     from lerobot.datasets import LeRobotDataset
 
-    root, log = recording
+    root, log = sim_recording
     dataset = LeRobotDataset("local/sim_reach", root=root)
     assert dataset.num_episodes == 2 and dataset.fps == FPS
     assert set(dataset.meta.camera_keys) == {"observation.images.agentview"}
@@ -58,39 +42,17 @@ def test_lerobot_record_on_the_simulated_arm_records_one_scene_per_episode(recor
     assert all(s["success"] for s in scenes), scenes  # the expert reaches the target in 3 s
 
 
-@pytest.fixture(scope="module")
-def checkpoints(recording, tmp_path_factory):
-    """Each planner trained for two steps on the recording (Decision Diffuser on its return labels)."""
-    root, _ = recording
-    base = tmp_path_factory.mktemp("robot_train")
-    labelled = base / "sim_reach_rtg"
-    run_cli(
-        "lerobot-diffuser-label-returns", "--repo_id=local/sim_reach", f"--root={root}",
-        "--output_repo_id=local/sim_reach_rtg", f"--output_root={labelled}", "--reward.type=sparse_success",
-        "--reward.successful_episodes=[0,1]",
-    )
-    out = {}
-    for policy_type, repo_id, data in (("diffuser", "local/sim_reach", root), ("decision_diffuser", "local/sim_reach_rtg", labelled)):
-        run_cli(
-            "lerobot-train", f"--policy.type={policy_type}", f"--dataset.repo_id={repo_id}", f"--dataset.root={data}",
-            "--policy.push_to_hub=false", "--steps=2", "--batch_size=4", "--save_freq=2", "--wandb.enable=false",
-            "--num_workers=0",  # LeRobot's default workers on a recording like this one: tests/test_user_datasets.py (so101)
-            f"--output_dir={base / policy_type}", *TINY_POLICY_FLAGS,
-        )
-        out[policy_type] = base / policy_type / "checkpoints" / "last" / "pretrained_model"
-    return out
-
-
-@pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
-def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, checkpoints, tmp_path):
+@pytest.mark.parametrize("policy_type, inference", [("diffuser", "sync"), ("decision_diffuser", "sync"), ("diffuser", "rtc")])
+def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, inference, sim_checkpoints, tmp_path):
     log = tmp_path / "rollout.jsonl"
     duration = 5
+    returns = policy_type == "diffuser" and inference == "sync"
     result = run_cli(
-        "lerobot-rollout", "--strategy.type=base", f"--policy.path={checkpoints[policy_type]}",
+        "lerobot-rollout", "--strategy.type=base", f"--policy.path={sim_checkpoints[policy_type]}",
         "--robot.type=robosuite_panda", f"--robot.log_path={log}", f"--fps={FPS}", f"--duration={duration}",
-        "--task=reach the target", "--play_sounds=false",
+        "--task=reach the target", "--play_sounds=false", f"--inference.type={inference}",
         # LeRobot's return to the initial position (3 s of .pos targets) runs once, for the diffuser.
-        f"--return_to_initial_position={'true' if policy_type == 'diffuser' else 'false'}",
+        f"--return_to_initial_position={'true' if returns else 'false'}",
     )
     scenes, summary = _log(log)
     assert "Rollout finished" in result.stderr + result.stdout
@@ -98,7 +60,29 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, checkp
     assert summary["commands"] >= 0.5 * FPS * duration, summary
     assert summary["command_rate_hz"] <= 1.05 * FPS, summary
     assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
-    assert (summary["position_targets"] > 0) == (policy_type == "diffuser")
+    assert (summary["position_targets"] > 0) == returns
+
+
+def test_real_time_chunking_inpaints_the_actions_run_while_planning(pusht_state_dataset):
+    import torch
+    from lerobot.rollout.inference.rtc import supports_rtc_inference
+    from policy_helpers import current_observation, policy_and_batch
+
+    policy, batch, *_ = policy_and_batch("diffuser", pusht_state_dataset, batch_size=1, n_action_steps=4)
+    assert supports_rtc_inference(policy)
+    observation = current_observation(batch)
+    # LeRobot's RTC engine: the previous chunk's unexecuted actions (normalised), zero-padded to its execution horizon.
+    left_over = torch.zeros(10, 2)
+    left_over[:5] = torch.linspace(-0.8, 0.8, 10).reshape(5, 2)
+    chunk = policy.predict_action_chunk(observation, inference_delay=3, prev_chunk_left_over=left_over)
+    torch.testing.assert_close(chunk[0, :3], left_over[:3])  # the 3 actions the arm runs while planning
+    assert not torch.allclose(chunk[0, 3], left_over[3])  # the rest is planned
+    # A delay past the real left-over inpaints only the real actions, never LeRobot's zero padding.
+    assert policy._rtc_prefix(8, left_over).shape == (1, 5, 2)
+    assert any("history is that frame repeated" in m for m in policy.notices.said)  # n_obs_steps=2
+
+    dd, *_ = policy_and_batch("decision_diffuser", pusht_state_dataset, batch_size=1)
+    assert not supports_rtc_inference(dd)  # it plans states, not actions: LeRobot refuses --inference.type=rtc
 
 
 def _robot(tmp_path, **overrides) -> RobosuitePanda:

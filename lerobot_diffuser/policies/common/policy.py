@@ -244,9 +244,13 @@ class PlannerPolicy(PreTrainedPolicy):
         return build_filters(feasibility, action_min, action_max, self._collision_scene)
 
     @torch.no_grad()
-    def plan(self, batch: dict[str, Tensor], generator: torch.Generator | None = None, noise: Tensor | None = None) -> PlanRecord:
+    def plan(
+        self, batch: dict[str, Tensor], generator: torch.Generator | None = None, noise: Tensor | None = None,
+        action_prefix: Tensor | None = None,
+    ) -> PlanRecord:
         """Draw `num_candidates` plans in one batch, check them, pick one per batch element, and
-        record everything in physical units (`self.last_plan`)."""
+        record everything in physical units (`self.last_plan`). `action_prefix` (B, d, action_dim),
+        normalised: the first d actions are given (real-time chunking; planners that denoise actions)."""
         feasibility = self.config.feasibility
         t_start = time.perf_counter()
         deadline = None if feasibility.latency_budget_ms is None else t_start + feasibility.latency_budget_ms / 1e3
@@ -260,6 +264,7 @@ class PlannerPolicy(PreTrainedPolicy):
         resamples, denoise_s, filter_s = 0, 0.0, 0.0
         while True:
             t0 = time.perf_counter()
+            prefix = {} if action_prefix is None else {"action_prefix": action_prefix}
             with inference_graph.one_plan():
                 candidates = model.plan(
                     history,
@@ -269,6 +274,7 @@ class PlannerPolicy(PreTrainedPolicy):
                     generator=generator,
                     noise=noise,
                     init_trajectory=init_trajectory,
+                    **prefix,
                 )
             t1 = time.perf_counter()
             physical = self._physical(candidates)
@@ -367,12 +373,42 @@ class PlannerPolicy(PreTrainedPolicy):
                     f"to the trained size, or set the camera to {trained}."
                 )
 
+    def supports_rtc(self) -> bool:
+        """LeRobot's real-time chunking (`lerobot-rollout --inference.type=rtc`) needs a plan whose first
+        actions can be given: a planner that denoises actions inpaints them (`diffuser`)."""
+        return False
+
     @torch.no_grad()
-    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
-        """The chunk of `n_action_steps` (normalised) actions that the chosen plan executes."""
+    def predict_action_chunk(
+        self, batch: dict[str, Tensor], inference_delay: int | None = None, prev_chunk_left_over: Tensor | None = None, **kwargs
+    ) -> Tensor:
+        """The chunk of `n_action_steps` (normalised) actions that the chosen plan executes.
+
+        Real-time chunking (LeRobot's RTC engine, when `supports_rtc()`): the `inference_delay` actions
+        the robot runs from the previous chunk while this plan is computed (`prev_chunk_left_over`,
+        normalised, (T, action_dim), zero rows padding it to LeRobot's execution horizon) are inpainted
+        as the plan's first actions, so the plan continues from what the arm actually does."""
         self.check_camera_shapes(batch)
-        self.plan(batch, generator=kwargs.get("generator"), noise=kwargs.get("noise"))
+        prefix = self._rtc_prefix(inference_delay, prev_chunk_left_over)
+        self.plan(batch, generator=kwargs.get("generator"), noise=kwargs.get("noise"), action_prefix=prefix)
         return self._executed_normalised
+
+    def _rtc_prefix(self, inference_delay: int | None, prev_chunk_left_over: Tensor | None) -> Tensor | None:
+        if not inference_delay or prev_chunk_left_over is None or not self.supports_rtc():
+            return None
+        left_over = prev_chunk_left_over if prev_chunk_left_over.ndim == 3 else prev_chunk_left_over[None]
+        real = left_over.abs().sum(dim=(0, 2)) > 0  # LeRobot pads the left-over chunk with zero rows
+        length = int(real.nonzero().max()) + 1 if real.any() else 0
+        steps = min(int(inference_delay), length, self.config.horizon)
+        if self.config.n_obs_steps > 1 and not self._queues_hold_history():
+            self.notices.note(
+                "rtc_history", f"real-time chunking gives one frame per plan: the n_obs_steps={self.config.n_obs_steps} "
+                "history is that frame repeated (train with --policy.n_obs_steps=1 for RTC)",
+            )
+        return left_over[:, :steps] if steps > 0 else None
+
+    def _queues_hold_history(self) -> bool:
+        return any(len(self._queues[key]) > 0 for key in self._observation_keys)
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:

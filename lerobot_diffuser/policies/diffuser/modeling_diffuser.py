@@ -43,8 +43,9 @@ class DiffuserModel(nn.Module):
     def encode(self, batch: dict[str, Tensor]) -> Tensor:
         return self.encoder(batch)
 
-    def _inpainting(self, current_state: Tensor, goal: Tensor | None) -> tuple[Tensor, Tensor]:
-        """Mask and clean values: the current state at step 0, the goal dims at the last step."""
+    def _inpainting(self, current_state: Tensor, goal: Tensor | None, action_prefix: Tensor | None = None) -> tuple[Tensor, Tensor]:
+        """Mask and clean values: the current state at step 0, the goal dims at the last step, and
+        the given first actions (real-time chunking: those the arm runs while this plan is computed)."""
         batch_size = current_state.shape[0]
         mask = torch.zeros(batch_size, self.config.horizon, self.transition_dim, dtype=torch.bool, device=current_state.device)
         values = torch.zeros(mask.shape, dtype=current_state.dtype, device=current_state.device)
@@ -54,6 +55,10 @@ class DiffuserModel(nn.Module):
             goal_columns = [self.action_dim + d for d in self.config.goal_state_dims]
             mask[:, -1, goal_columns] = True
             values[:, -1, goal_columns] = goal
+        if action_prefix is not None:
+            steps = action_prefix.shape[1]
+            mask[:, :steps, : self.action_dim] = True
+            values[:, :steps, : self.action_dim] = action_prefix.to(values.dtype).expand(batch_size, -1, -1)
         return mask, values
 
     def compute_loss(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
@@ -92,11 +97,12 @@ class DiffuserModel(nn.Module):
         return loss, info
 
     def plan(
-        self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None, init_trajectory=None
+        self, batch, global_cond, goal=None, num_candidates=1, generator=None, noise=None, init_trajectory=None,
+        action_prefix=None,
     ) -> PlannedCandidates:
         config = self.config
         current_state = planned_states(batch, config)[:, -1]
-        mask, values = self._inpainting(current_state, goal)
+        mask, values = self._inpainting(current_state, goal, action_prefix)
         guide = self.value_head is not None and config.guide_scale > 0 and config.n_guide_steps > 0
 
         def denoise_fn(x_t, t, condition, drop_condition):
@@ -154,3 +160,6 @@ class DiffuserPolicy(PlannerPolicy):
 
     def make_model(self, config: DiffuserConfig) -> DiffuserModel:
         return DiffuserModel(config)
+
+    def supports_rtc(self) -> bool:
+        return True  # the executed prefix is inpainted in the action channels (DiffuserModel._inpainting)
