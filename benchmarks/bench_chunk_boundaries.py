@@ -12,6 +12,13 @@ per control tick the policy planned at every command index that is a multiple of
     python benchmarks/bench_chunk_boundaries.py [--work outputs/bench/chunks] [--episodes 30] \
         [--steps 600] [--seconds 30] [--fps 20] [--json out.json]
 
+Rows: the three policies under sync inference; Diffuser under LeRobot's real-time chunking
+(`--inference.type=rtc`: the actions run while planning are inpainted); both planners under async
+inference (`lerobot-diffuser-policy-server` and LeRobot's robot client). RTC and async merge chunks on
+their own clock, so their boundaries are not at known indices: for every row the table also gives the
+largest change in each window of `n_action_steps` commands (a boundary jump shows there) and the
+median change.
+
 The data: `--episodes` scripted demonstrations of ObstacleReach collected with the policy's view of a
 robot (one 84x84 camera and the arm's state, no simulator state: `--env.privileged_state=false`),
 labelled with returns for the planners. Every artifact is kept under `--work` and reused when present.
@@ -23,8 +30,11 @@ short budget, not the published checkpoints.
 import argparse
 import json
 import platform
+import signal
+import socket
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -72,14 +82,22 @@ def prepare(work: Path, episodes: int, steps: int) -> dict[str, Path]:
     return checkpoints
 
 
-def rollout(policy_type: str, checkpoint: Path, work: Path, seconds: float, fps: int) -> dict:
-    log = work / f"rollout_{policy_type}.jsonl"
+ROBOT = ["--robot.type=robosuite_panda", "--robot.episode_time_s=10", "--robot.log_commands=true"]
+
+
+def rollout(policy_type: str, checkpoint: Path, work: Path, seconds: float, fps: int, inference: str) -> dict:
+    """`lerobot-rollout` with sync or rtc inference, or (`async`) our policy server and LeRobot's robot client."""
+    name = f"{policy_type}_{inference}"
+    log = work / f"rollout_{name}.jsonl"
     log.unlink(missing_ok=True)
-    run([str(BIN / "lerobot-rollout"), "--strategy.type=base", f"--policy.path={checkpoint}",
-         "--robot.type=robosuite_panda", "--robot.episode_time_s=10", f"--robot.control_freq={fps}",
-         f"--robot.log_path={log}", "--robot.log_commands=true", f"--fps={fps}", f"--duration={seconds}",
-         "--task=reach the target", "--play_sounds=false", "--return_to_initial_position=false", "--device=cpu"],
-        work / f"rollout_{policy_type}.log")
+    robot = [*ROBOT, f"--robot.control_freq={fps}", f"--robot.log_path={log}"]
+    if inference == "async":
+        serve_async(policy_type, checkpoint, work, seconds, fps, robot, name)
+    else:
+        run([str(BIN / "lerobot-rollout"), "--strategy.type=base", f"--policy.path={checkpoint}", *robot,
+             f"--fps={fps}", f"--duration={seconds}", "--task=reach the target", "--play_sounds=false",
+             "--return_to_initial_position=false", "--device=cpu", f"--inference.type={inference}"],
+            work / f"rollout_{name}.log")
     lines = [json.loads(line) for line in log.read_text().splitlines()]
     scenes = [line for line in lines if not line.get("summary")]
     summary = next(line for line in lines if line.get("summary"))
@@ -91,14 +109,47 @@ def rollout(policy_type: str, checkpoint: Path, work: Path, seconds: float, fps:
     # Scene starts (the first command of each scene after the first) are left out of both: the scene jumped.
     starts = np.cumsum([len(scene.get("command_log", [])) for scene in scenes])[:-1]
     keep = ~np.isin(index, starts)
-    boundary = keep & (index % n_action_steps == 0)
-    inside = keep & (index % n_action_steps != 0)
+    # Sync: a base rollout never resets its policy, one command per tick: plans at multiples of n_action_steps.
+    # RTC and async merge chunks on their own clock: no boundary index; the window maximum below compares all rows.
+    boundary = keep & (index % n_action_steps == 0) if inference == "sync" else np.zeros_like(keep)
+    inside = keep & (index % n_action_steps != 0) if inference == "sync" else np.zeros_like(keep)
+    windows = [change[i : i + n_action_steps] for i in range(0, len(change) - n_action_steps + 1, n_action_steps)]
     return {
-        "policy": policy_type, "n_action_steps": n_action_steps, "commands": int(len(xyz)),
+        "policy": policy_type, "inference": inference, "n_action_steps": n_action_steps, "commands": int(len(xyz)),
         "command_rate_hz": summary["command_rate_hz"], "held_ticks": summary["held_ticks"], "ticks": summary["ticks"],
         "scenes": summary["scenes"], "successes": summary["successes"],
         "boundary_jump": _stats(change[boundary]), "within_chunk_change": _stats(change[inside]),
+        # The largest change in each window of n_action_steps commands, and the median change: chunk-agnostic.
+        "window_max_change": _stats(np.array([w.max() for w in windows])), "change": _stats(change[keep]),
     }
+
+
+def serve_async(policy_type, checkpoint, work, seconds, fps, robot, name) -> None:
+    """Our server and LeRobot's robot client for `seconds`, then Ctrl-C to the client (the arm writes its log)."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    logs = [(work / f"rollout_{name}_{side}.log").open("w") for side in ("server", "client")]
+    server = subprocess.Popen([str(BIN / "lerobot-diffuser-policy-server"), "--host=127.0.0.1", f"--port={port}",
+                               f"--fps={fps}"], stdout=logs[0], stderr=subprocess.STDOUT, cwd=work)
+    try:
+        time.sleep(8)  # the server imports LeRobot before it listens
+        client = subprocess.Popen(
+            [sys.executable, "-m", "lerobot.async_inference.robot_client", f"--server_address=127.0.0.1:{port}", *robot,
+             f"--policy_type={policy_type}", f"--pretrained_name_or_path={checkpoint}", "--policy_device=cpu",
+             "--actions_per_chunk=8", "--chunk_size_threshold=0.5", f"--fps={fps}", "--task=reach the target"],
+            stdout=logs[1], stderr=subprocess.STDOUT, cwd=work)
+        log = Path([a for a in robot if a.startswith("--robot.log_path=")][0].split("=", 1)[1])
+        time.sleep(seconds + 15)  # the client's start (imports, connect, the policy sent and loaded) is not timed
+        client.send_signal(signal.SIGINT)
+        deadline = time.time() + 30
+        while time.time() < deadline and not (log.exists() and '"summary"' in log.read_text()):
+            time.sleep(0.5)
+        client.kill()
+    finally:
+        server.kill()
+        for f in logs:
+            f.close()
 
 
 def _stats(values: np.ndarray) -> dict:
@@ -116,16 +167,21 @@ def main() -> None:
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     checkpoints = prepare(args.work, args.episodes, args.steps)
-    rows = [rollout(p, checkpoints[p], args.work, args.seconds, args.fps) for p in POLICIES]
+    runs = [(p, "sync") for p in POLICIES] + [("diffuser", "rtc"), ("diffuser", "async"), ("decision_diffuser", "async")]
+    rows = [rollout(p, checkpoints[p], args.work, args.seconds, args.fps, inference) for p, inference in runs]
     print(f"machine: {platform.machine()}, {platform.processor() or 'cpu'}; {args.episodes} demonstrations, "
           f"{args.steps} training steps each, {args.seconds:.0f} s of lerobot-rollout at {args.fps} Hz")
-    print("| policy | boundary jump mean / p50 / p90 | within-chunk change mean / p50 / p90 | ratio of means | boundaries | held ticks | scenes ok |")
-    print("|---|---|---|---|---|---|---|")
+    print("| policy | inference | boundary jump mean / p90 | within-chunk change mean / p90 | boundary / within | "
+          "window max mean | change p50 | commands | held ticks | scenes ok |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for row in rows:
-        b, w = row["boundary_jump"], row["within_chunk_change"]
-        ratio = b["mean"] / w["mean"] if b["n"] and w["n"] and w["mean"] > 0 else float("nan")
-        print(f"| {row['policy']} | {b['mean']:.3f} / {b['p50']:.3f} / {b['p90']:.3f} | {w['mean']:.3f} / {w['p50']:.3f} / "
-              f"{w['p90']:.3f} | {ratio:.1f}x | {b['n']} | {row['held_ticks']} of {row['ticks']} | {row['successes']} of {row['scenes']} |")
+        b, w, m, c = row["boundary_jump"], row["within_chunk_change"], row["window_max_change"], row["change"]
+        sync = row["inference"] == "sync" and b["n"] and w["n"]
+        pair = (f"{b['mean']:.3f} / {b['p90']:.3f} | {w['mean']:.3f} / {w['p90']:.3f} | {b['mean'] / w['mean']:.1f}x"
+                if sync else "n/a | n/a | n/a")
+        print(f"| {row['policy']} | {row['inference']} | {pair} | {m.get('mean', float('nan')):.3f} | "
+              f"{c.get('p50', float('nan')):.3f} | {row['commands']} | {row['held_ticks']} of {row['ticks']} | "
+              f"{row['successes']} of {row['scenes']} |")
     if args.json:
         args.json.write_text(json.dumps({"args": {k: str(v) for k, v in vars(args).items()}, "rows": rows}, indent=1))
 
