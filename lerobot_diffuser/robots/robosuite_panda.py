@@ -17,7 +17,7 @@ follower arm does towards `lerobot-rollout` and `lerobot-record`:
   moves the grip site towards the target position.
 - Scenes reset on a schedule, as a person resetting the table would (`episode_time_s`,
   `reset_time_s`), matched to `lerobot-record`'s episode and reset phases: an episode's clock starts
-  at its first observation; the first observation at or after `episode_time_s` starts the reset
+  at the observation its first command answers; the first observation at or after `episode_time_s` starts the reset
   phase (the arm keeps its scene); the first at or after `reset_time_s` of reset shows a new scene.
   `lerobot-record` observes once per loop and ends a phase at the first loop at or past its length,
   so each recorded episode begins with a fresh scene.
@@ -153,6 +153,7 @@ class RobosuitePanda(Robot):
         self._gripper = -1.0
         self._physics_time: float | None = None  # the wall-clock time the physics has reached
         self._phase, self._phase_start = "episode", None
+        self._controlled = False  # a command has come in this scene
         self._scene_start = None
         self._scene = {"scene": self.scene_index, "seed": self.config.seed + self.scene_index, "success": False,
                        "first_success_s": None, "collision_ticks": 0, "ticks": 0, "held_ticks": 0, "commands": 0}
@@ -237,10 +238,14 @@ class RobosuitePanda(Robot):
     def get_observation(self) -> dict:
         self._require_connected()
         now = time.perf_counter()
-        if self._physics_time is not None:
+        if not self._controlled:
+            # No command yet in this scene: the arm's clocks start with the observation the first command
+            # answers (lerobot-rollout observes once while it sets up, seconds before its loop starts).
+            self._physics_time = self._phase_start = now
+        else:
             self._hold_until(now)
-        self._follow_schedule(now)
-        self._hold_until(now)
+            self._follow_schedule(now)
+            self._hold_until(now)
         state = np.asarray(self._obs["agent_pos"], dtype=np.float32)
         observation = {key: float(value) for key, value in zip(STATE_KEYS, state, strict=True)}
         if self.cameras:
@@ -271,6 +276,7 @@ class RobosuitePanda(Robot):
             # A controller faster than the arm: the arm takes one command per control period, as hardware does.
             time.sleep(self._physics_time - now - self._period)
         self._tick(command)
+        self._controlled = True
         if keys == set(ACTION_KEYS):  # the control rate is the policy's; position targets are LeRobot's return to start
             self.commands_received += 1
             self._scene["commands"] += 1
