@@ -89,10 +89,16 @@ def rollout(policy_type: str, checkpoint: Path, work: Path, seconds: float, fps:
     """`lerobot-rollout` with sync or rtc inference, or (`async`) our policy server and LeRobot's robot client."""
     name = f"{policy_type}_{inference}"
     log = work / f"rollout_{name}.jsonl"
-    log.unlink(missing_ok=True)
+    done = log.exists() and '"summary": true' in log.read_text()
+    if not done:
+        log.unlink(missing_ok=True)
     robot = [*ROBOT, f"--robot.control_freq={fps}", f"--robot.log_path={log}"]
-    if inference == "async":
+    if done:
+        pass  # a finished rollout of an earlier run of this script (delete its .jsonl to run it again)
+    elif inference == "async":
         serve_async(policy_type, checkpoint, work, seconds, fps, robot, name)
+        if not (log.exists() and '"summary": true' in log.read_text()):
+            raise SystemExit(f"the async run of {policy_type} left no arm log; see {work}/rollout_{name}_client.log")
     else:
         run([str(BIN / "lerobot-rollout"), "--strategy.type=base", f"--policy.path={checkpoint}", *robot,
              f"--fps={fps}", f"--duration={seconds}", "--task=reach the target", "--play_sounds=false",
@@ -130,20 +136,22 @@ def serve_async(policy_type, checkpoint, work, seconds, fps, robot, name) -> Non
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
     logs = [(work / f"rollout_{name}_{side}.log").open("w") for side in ("server", "client")]
+    # Ctrl-C must reach the client even when this script runs in the background (where SIGINT is ignored).
+    interruptible = dict(cwd=work, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     server = subprocess.Popen([str(BIN / "lerobot-diffuser-policy-server"), "--host=127.0.0.1", f"--port={port}",
-                               f"--fps={fps}"], stdout=logs[0], stderr=subprocess.STDOUT, cwd=work)
+                               f"--fps={fps}"], stdout=logs[0], stderr=subprocess.STDOUT, **interruptible)
     try:
         time.sleep(8)  # the server imports LeRobot before it listens
         client = subprocess.Popen(
             [sys.executable, "-m", "lerobot.async_inference.robot_client", f"--server_address=127.0.0.1:{port}", *robot,
              f"--policy_type={policy_type}", f"--pretrained_name_or_path={checkpoint}", "--policy_device=cpu",
              "--actions_per_chunk=8", "--chunk_size_threshold=0.5", f"--fps={fps}", "--task=reach the target"],
-            stdout=logs[1], stderr=subprocess.STDOUT, cwd=work)
+            stdout=logs[1], stderr=subprocess.STDOUT, **interruptible)
         log = Path([a for a in robot if a.startswith("--robot.log_path=")][0].split("=", 1)[1])
         time.sleep(seconds + 15)  # the client's start (imports, connect, the policy sent and loaded) is not timed
         client.send_signal(signal.SIGINT)
         deadline = time.time() + 30
-        while time.time() < deadline and not (log.exists() and '"summary"' in log.read_text()):
+        while time.time() < deadline and not (log.exists() and '"summary": true' in log.read_text()):
             time.sleep(0.5)
         client.kill()
     finally:
@@ -166,6 +174,7 @@ def main() -> None:
     parser.add_argument("--fps", type=int, default=20)
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
+    args.work = args.work.resolve()  # the async client and server run in it; their paths must not depend on it
     checkpoints = prepare(args.work, args.episodes, args.steps)
     runs = [(p, "sync") for p in POLICIES] + [("diffuser", "rtc"), ("diffuser", "async"), ("decision_diffuser", "async")]
     rows = [rollout(p, checkpoints[p], args.work, args.seconds, args.fps, inference) for p, inference in runs]

@@ -63,6 +63,25 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
     assert (summary["position_targets"] > 0) == returns
 
 
+def test_lerobot_rollout_records_episodes_of_a_planner_on_the_simulated_arm(sim_checkpoints, tmp_path):
+    """The episodic strategy (LeRobot's lerobot-record for a policy): each episode a fresh scene."""
+    from lerobot.datasets import LeRobotDataset
+
+    log, root = tmp_path / "episodic.jsonl", tmp_path / "rollout_sim"
+    run_cli(
+        "lerobot-rollout", "--strategy.type=episodic", f"--policy.path={sim_checkpoints['decision_diffuser']}",
+        "--robot.type=robosuite_panda", "--robot.episode_time_s=2", "--robot.reset_time_s=1", f"--robot.log_path={log}",
+        f"--fps={FPS}", "--dataset.repo_id=local/rollout_sim", f"--dataset.root={root}", "--dataset.num_episodes=2",
+        "--dataset.episode_time_s=2", "--dataset.reset_time_s=1", f"--dataset.fps={FPS}", "--dataset.push_to_hub=false",
+        "--dataset.single_task=reach the target", "--play_sounds=false", "--return_to_initial_position=false",
+    )
+    dataset = LeRobotDataset("local/rollout_sim", root=root)
+    scenes, summary = _log(log)
+    assert dataset.num_episodes == 2 and summary["scenes"] == 2
+    # Episode k was recorded in scene k: its frames are the commands the arm got in that scene.
+    assert [int(dataset.meta.episodes[e]["length"]) for e in range(2)] == [s["commands"] for s in scenes]
+
+
 def test_real_time_chunking_inpaints_the_actions_run_while_planning(pusht_state_dataset):
     import torch
     from lerobot.rollout.inference.rtc import supports_rtc_inference

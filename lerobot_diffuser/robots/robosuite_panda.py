@@ -63,6 +63,9 @@ class RobosuitePanda(Robot):
         self.scene_results: list[dict] = []
         self.notices = OperatorNotices(self.name)
 
+    def __str__(self) -> str:
+        return f"robosuite_panda {self.id}" if self.id else "robosuite_panda"
+
     # ---- features ----------------------------------------------------------------------------
 
     @property
