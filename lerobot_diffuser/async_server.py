@@ -24,6 +24,7 @@ from lerobot.policies.utils import populate_queues
 from lerobot.utils.constants import ACTION
 from lerobot.utils.import_utils import register_third_party_plugins
 
+from lerobot_diffuser.cli import exit_on_user_error
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.common.policy import PlannerPolicy
 
@@ -154,6 +155,7 @@ def accepting_planners():
         yield
 
 
+@exit_on_user_error  # a bad flag: one `error:` line and exit status 2, as our other commands
 def main() -> None:
     register_third_party_plugins()  # our types (and any other installed plugin's), as LeRobot's robot client does
     with accepting_planners():

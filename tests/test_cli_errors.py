@@ -24,11 +24,12 @@ from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
 from lerobot_diffuser.returns.label import LabelReturnsConfig
 from lerobot_diffuser.returns.specs import CompositeReward, DatasetReward, SparseSuccessReward
+from lerobot_diffuser.robots import RobosuiteExpertConfig, RobosuitePandaConfig
 
 
-def run_command(command: str, *args: str, home: Path) -> tuple[subprocess.CompletedProcess, list[str]]:
+def run_command(command: str, *args: str, home: Path, cwd: Path | None = None) -> tuple[subprocess.CompletedProcess, list[str]]:
     env = {**os.environ, "HF_LEROBOT_HOME": str(home / "hf_lerobot_home")}
-    result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=300, env=env)
+    result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=300, env=env, cwd=cwd)
     return result, result.stderr.strip().splitlines()
 
 
@@ -127,6 +128,12 @@ def test_collect_bad_flag(tmp_path, flag, sentence):
     result, lines = run_command("lerobot-diffuser-collect", flag, f"--root={tmp_path / 'ds'}", home=tmp_path)
     assert_one_line_error(result, lines, sentence)
     assert not (tmp_path / "ds").exists()
+
+
+def test_policy_server_bad_flag(tmp_path):
+    # LeRobot's server module writes a logs/ folder into the working directory.
+    result, lines = run_command("lerobot-diffuser-policy-server", "--port=abc", home=tmp_path, cwd=tmp_path)
+    assert_one_line_error(result, lines, "`port`: Couldn't parse 'abc' into an int (ValueError: invalid literal for int() with base 10: 'abc')")
 
 
 def test_collect_root_that_is_a_file(tmp_path):
@@ -232,7 +239,7 @@ def test_logs_say_each_thing_once(tmp_path):
 
 OUR_CONFIGS = [
     DiffuserConfig, DecisionDiffuserConfig, FeasibilityConfig, RobosuiteEnvConfig, CollectConfig, ExpertConfig,
-    LabelReturnsConfig, DatasetReward, SparseSuccessReward, CompositeReward,
+    LabelReturnsConfig, DatasetReward, SparseSuccessReward, CompositeReward, RobosuitePandaConfig, RobosuiteExpertConfig,
 ]
 
 
