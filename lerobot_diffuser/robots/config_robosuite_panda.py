@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from lerobot.robots.config import RobotConfig
 from lerobot.teleoperators.config import TeleoperatorConfig
 
+from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.experts import ExpertConfig
 from lerobot_diffuser.envs.spec import ACTION_NAMES, RENDER_QUALITIES, STATE_NAMES
 from lerobot_diffuser.envs.tasks import TASKS
@@ -51,6 +52,7 @@ class RobosuitePandaConfig(RobotConfig):
 
     def __post_init__(self):
         super().__post_init__()
+        check_finite(self, "--robot.")
         if self.task not in TASKS:
             raise ValueError(f"--robot.task={self.task!r} is not a robosuite task; expected one of {', '.join(sorted(TASKS))}.")
         if self.render_quality not in RENDER_QUALITIES:
