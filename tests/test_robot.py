@@ -67,8 +67,13 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
     assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
     if inference == "sync":  # the first command answers the loop's first observation: the arm's clock starts there
         assert summary["ticks"] - summary["position_targets"] >= FPS * duration - 3, summary
-    # (RTC: the clock starts at the observation before the first chunk the background thread delivers.)
-    assert summary["commands"] >= 4, summary  # at least one whole chunk (n_action_steps=4) was executed
+        assert summary["commands"] >= 4, summary  # at least one whole chunk (n_action_steps=4) was executed
+    else:
+        # RTC: the clock starts at the observation before the first chunk the background thread delivers, and a
+        # loaded machine (the whole suite on 2 cores) has delivered its first chunk only near the end of the 5 s.
+        # That a planned action reached the arm through LeRobot's RTC loop is what holds on any machine; the
+        # prefix inpainting is tested in-process (test_rtc_chunk_keeps_the_executed_prefix ...).
+        assert summary["commands"] >= 1, summary
     assert (summary["position_targets"] > 0) == returns
 
 
