@@ -72,7 +72,7 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
         # RTC: the clock starts at the observation before the first chunk the background thread delivers, and a
         # loaded machine (the whole suite on 2 cores) has delivered its first chunk only near the end of the 5 s.
         # That a planned action reached the arm through LeRobot's RTC loop is what holds on any machine; the
-        # prefix inpainting is tested in-process (test_rtc_chunk_keeps_the_executed_prefix ...).
+        # prefix inpainting is tested in-process (test_real_time_chunking_inpaints_the_actions_run_while_planning).
         assert summary["commands"] >= 1, summary
     assert (summary["position_targets"] > 0) == returns
 
