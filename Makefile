@@ -12,7 +12,7 @@ find_python = $(shell for c in $(PYTHON) python3.13 python3.12 $$(ls -d $$HOME/.
 	p=$$(command -v $$c 2>/dev/null) || continue; \
 	$$p -c 'import sys; sys.exit(0 if sys.version_info >= (3, 12) else 1)' 2>/dev/null && { echo $$p; break; }; done)
 
-.PHONY: setup demo test bench clean-venv
+.PHONY: setup demo demo-cameras test bench clean-venv
 
 setup: $(STAMP)
 
@@ -33,6 +33,10 @@ $(STAMP): pyproject.toml
 
 demo: $(STAMP)
 	$(PY) -m lerobot_diffuser.demo
+
+# The same loop from the two cameras, at a size that checks the pipeline only (its learned rows fail).
+demo-cameras: $(STAMP)
+	$(PY) -m lerobot_diffuser.demo --cameras
 
 # One pytest worker per CPU core (pytest-xdist): most tests wait on one single-threaded subprocess.
 test: $(STAMP)

@@ -1,6 +1,6 @@
 """Episodes per minute of one checkpoint under `lerobot-eval` and under `lerobot-diffuser-eval`.
 
-    python benchmarks/bench_eval.py [--checkpoint outputs/demo/train_diffuser/checkpoints/last/pretrained_model]
+    python benchmarks/bench_eval.py [--checkpoint outputs/demo_cameras/train_diffuser/checkpoints/last/pretrained_model]
                                     [--episodes 10] [--episode_length 80] [--repeats 2]
 
 The same checkpoint on the same seeds (1000000, ...), ObstacleReach with the demo's camera, one
@@ -65,7 +65,7 @@ def harness(checkpoint: Path, out: Path, episodes: int, length: int, rerun: bool
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--checkpoint", type=Path,
-                        default=Path("outputs/demo/train_diffuser/checkpoints/last/pretrained_model"))
+                        default=Path("outputs/demo_cameras/train_diffuser/checkpoints/last/pretrained_model"))
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--episode_length", type=int, default=80)
     parser.add_argument("--repeats", type=int, default=2)
