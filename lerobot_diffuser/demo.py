@@ -55,7 +55,7 @@ def run(command: list[str], log: Path, env: dict[str, str] | None = None) -> Non
 # One size for all three learned policies, so that the rows compare methods at one budget.
 STATE_SIZE = ["--policy.down_dims=[32,64]", "--policy.horizon=16", "--batch_size=32",
               # LeRobot's Diffusion Policy preset at 10x its learning rate and a fifth of its warm-up: the
-              # demo's budget is a few hundred steps, not LeRobot's 100k.
+              # demo's budget is 1500 steps, not LeRobot's 100k (experiments/2026-12-22-demo-budget).
               "--policy.optimizer_lr=1e-3", "--policy.scheduler_warmup_steps=100"]
 CAMERA_SIZE = ["--policy.down_dims=[32,64]", "--policy.horizon=8", "--policy.n_action_steps=4",
                "--policy.spatial_softmax_num_keypoints=16"]
@@ -112,10 +112,10 @@ def main() -> None:
          "--discount=0.99"], out / "label.log")
 
     checkpoints = {}
-    # The weight average starts at 60% of the budget, as in this project's recipes.
     schedule = [f"--steps={steps}", f"--save_freq={steps}", f"--log_freq={max(1, steps // 10)}"]
     for policy_type in ("diffuser", "decision_diffuser", "diffusion"):
         train_dir = out / f"train_{policy_type}"
+        # The planners' weight average starts at 60% of the budget, as in this project's recipes.
         extra = [*size, *diffusion_flags, *DIFFUSION] if policy_type == "diffusion" else [
             *size, f"--policy.ema_start_step={int(0.6 * steps)}"]
         print(f"[3/4] lerobot-train --policy.type={policy_type} ({steps} steps)", flush=True)
