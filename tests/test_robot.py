@@ -66,8 +66,9 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
     # it. How many of the ticks got a fresh command depends on how fast this machine plans (benchmarks/
     # bench_chunk_boundaries.py measures it): not asserted here, where other tests share the cores.
     assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
-    if inference == "sync":  # the first command answers the loop's first observation: the arm's clock starts there
-        assert summary["ticks"] - summary["position_targets"] >= FPS * duration - 3, summary
+    # (How many ticks fit in the `duration` s depends on the machine's load too: a loaded CI run's first plan took
+    # 0.75 s of them, 85 ticks of 100; the wall-clock rate is measured by benchmarks/bench_chunk_boundaries.py.)
+    if inference == "sync":
         assert summary["commands"] >= 4, summary  # at least one whole chunk (n_action_steps=4) was executed
     else:
         # RTC: the clock starts at the observation before the first chunk the background thread delivers, and a
