@@ -61,10 +61,9 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
     )
     scenes, summary = _log(log)
     assert "Rollout finished" in result.stderr + result.stdout
-    # The arm ran at the configured rate in wall-clock time for the whole rollout (at least `duration` s of
-    # ticks, each a command, a held tick or one of LeRobot's position targets), and the planner's chunks reached
-    # it. How many of the ticks got a fresh command depends on how fast this machine plans (benchmarks/
-    # bench_chunk_boundaries.py measures it): not asserted here, where other tests share the cores.
+    # Every tick of the arm is a command, a held tick or one of LeRobot's position targets, and the planner's
+    # chunks reached it. How many of the ticks got a fresh command depends on how fast this machine plans
+    # (benchmarks/bench_chunk_boundaries.py measures it): not asserted here, where other tests share the cores.
     assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
     # (How many ticks fit in the `duration` s depends on the machine's load too: a loaded CI run's first plan took
     # 0.75 s of them, 85 ticks of 100; the wall-clock rate is measured by benchmarks/bench_chunk_boundaries.py.)
