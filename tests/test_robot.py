@@ -65,16 +65,14 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
     # chunks reached it. How many of the ticks got a fresh command depends on how fast this machine plans
     # (benchmarks/bench_chunk_boundaries.py measures it): not asserted here, where other tests share the cores.
     assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
-    # (How many ticks fit in the `duration` s depends on the machine's load too: a loaded CI run's first plan took
-    # 0.75 s of them, 85 ticks of 100; the wall-clock rate is measured by benchmarks/bench_chunk_boundaries.py.)
-    if inference == "sync":
-        assert summary["commands"] >= 4, summary  # at least one whole chunk (n_action_steps=4) was executed
-    else:
-        # RTC: the clock starts at the observation before the first chunk the background thread delivers, and a
-        # loaded machine (the whole suite on 2 cores) has delivered its first chunk only near the end of the 5 s.
-        # That a planned action reached the arm through LeRobot's RTC loop is what holds on any machine; the
-        # prefix inpainting is tested in-process (test_real_time_chunking_inpaints_the_actions_run_while_planning).
-        assert summary["commands"] >= 1, summary
+    # That a planned action reached the arm through LeRobot's loop is what holds on any machine. How many did in
+    # the `duration` s depends on the load: a loaded CI run (the whole suite on 2 cores) got 1 command of Decision
+    # Diffuser's first chunk in the 5 s, and RTC's background thread may deliver its first chunk near the end. That a
+    # chunk of n_action_steps is executed before replanning is tested in-process
+    # (tests/test_policies.py::test_select_action_replans_every_n_action_steps), the prefix inpainting too
+    # (test_real_time_chunking_inpaints_the_actions_run_while_planning), and the wall-clock rate is measured by
+    # benchmarks/bench_chunk_boundaries.py.
+    assert summary["commands"] >= 1, summary
     assert (summary["position_targets"] > 0) == returns
 
 
