@@ -29,13 +29,25 @@ OWN_COMMANDS = {
     "lerobot-diffuser-collect": "lerobot_diffuser.data.collect:main",
     "lerobot-diffuser-label-returns": "lerobot_diffuser.returns.label:main",
 }
+# LeRobot's scripts that `run_cli` also calls in this process (their entry points in lerobot's
+# entry_points.txt). Each still starts its DataLoader workers (fork, LeRobot's default context) and its
+# vector envs; the subprocess, spawned workers and signals are tested where they are the point:
+# tests/test_lerobot_defaults.py, test_accelerate.py, test_cli_errors.py, test_eval_integrity.py.
+# lerobot-record and lerobot-rollout keep their process: they drive a robot in wall-clock time.
+LEROBOT_COMMANDS = {
+    "lerobot-train": "lerobot.scripts.lerobot_train:main",
+    "lerobot-eval": "lerobot.scripts.lerobot_eval:main",
+}
 
 
 def run_in_process(command: str, *args: str) -> subprocess.CompletedProcess:
-    """One of our commands' `main()` here, with its argv, stdout and stderr; what it changes in the
-    process (signal handlers, torch threads, the root logger, the one-line error mode of our parsers)
-    is put back."""
+    """One of our commands' (or LeRobot's, LEROBOT_COMMANDS) `main()` here, with its argv, stdout and
+    stderr; an uncaught exception ends it as the installed script's would (through `sys.excepthook`:
+    exit status 2 for a `UserInputError`, else 1 with the traceback on stderr). What it changes in the
+    process (signal handlers, torch threads, the root logger, the one-line error mode of our parsers,
+    accelerate's process state) is put back."""
     import contextlib
+    import gc
     import importlib
     import io
     import logging
@@ -45,7 +57,7 @@ def run_in_process(command: str, *args: str) -> subprocess.CompletedProcess:
 
     from lerobot_diffuser.compat import draccus_errors
 
-    module, name = OWN_COMMANDS[command].split(":")
+    module, name = {**OWN_COMMANDS, **LEROBOT_COMMANDS}[command].split(":")
     main = getattr(importlib.import_module(module), name)
     saved = (list(sys.argv), draccus_errors._OWN_COMMAND[0], torch.get_num_threads(),
              {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGINT)},
@@ -55,7 +67,11 @@ def run_in_process(command: str, *args: str) -> subprocess.CompletedProcess:
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             try:
-                main()
+                try:
+                    main()
+                except Exception as error:  # what the interpreter does with it at the script's top level
+                    code = 1
+                    sys.excepthook(type(error), error, error.__traceback__)
             except SystemExit as exit_:
                 code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
     finally:
@@ -65,13 +81,21 @@ def run_in_process(command: str, *args: str) -> subprocess.CompletedProcess:
             signal.signal(sig, handler)
         logging.getLogger().handlers[:] = saved[4]
         logging.getLogger().setLevel(saved[5])
+        if command in LEROBOT_COMMANDS:
+            # lerobot-train's Accelerator: its process-wide state (mixed precision, device) would refuse the
+            # next run's settings; a fresh process starts without it. Its DataLoader workers go with the loader.
+            from accelerate.state import AcceleratorState
+
+            AcceleratorState._reset_state(reset_partial_state=True)
+            gc.collect()
     return subprocess.CompletedProcess([command, *args], code, out.getvalue(), err.getvalue())
 
 
 def run_cli(command: str, *args: str, timeout: int = 600, in_process: bool = True) -> subprocess.CompletedProcess:
     """Run one of the installed console scripts (lerobot-train, lerobot-eval, ...) and fail with its
-    output; our own commands run in this process (`run_in_process`) unless `in_process=False`."""
-    if in_process and command in OWN_COMMANDS:
+    output; ours and LeRobot's train and eval run in this process (`run_in_process`) unless
+    `in_process=False`."""
+    if in_process and (command in OWN_COMMANDS or command in LEROBOT_COMMANDS):
         result = run_in_process(command, *args)
     else:
         result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=timeout)

@@ -4,7 +4,6 @@ the commands' own config classes, and every eval row is trained by a config of o
 import dataclasses
 import json
 import re
-import tempfile
 from pathlib import Path
 
 import draccus
@@ -84,10 +83,10 @@ def train_config_errors(path: Path) -> list[str]:
     # A field its folder's README lists as removed is parsed away (the config stays as it ran);
     # any other field the policy does not have is still an error.
     parsed = {**raw, "policy": {k: v for k, v in raw["policy"].items() if k not in removed}}
-    with tempfile.TemporaryDirectory() as folder, draccus.config_type("json"):
-        parsed_path = Path(folder) / path.name
-        parsed_path.write_text(json.dumps(parsed))
-        cfg = draccus.parse(TrainPipelineConfig, str(parsed_path), args=[])
+    # What `--config_path=<file>` with no other flag decodes to: draccus.parse(args=[]) loads the file and
+    # decodes it (draccus.decode), after building an argparse parser of every registered class's fields
+    # with their help (about 0.7 s a config here, the whole cost of this test), which no file can change.
+    cfg = draccus.decode(TrainPipelineConfig, parsed)
     if cfg.policy.type != raw["policy"]["type"]:
         errors.append(f"policy.type {cfg.policy.type!r} against the file's {raw['policy']['type']!r}")
     if cfg.policy.push_to_hub is not False or cfg.policy.pretrained_backbone_weights is not None:
@@ -105,7 +104,7 @@ def eval_config_errors(path: Path) -> tuple[list[str], set]:
     from lerobot_diffuser.evaluation.config import EvalConfig
     from lerobot_diffuser.evaluation.panel import parse_seed_panel
 
-    cfg = draccus.parse(EvalConfig, str(path), args=[])
+    cfg = draccus.load(EvalConfig, str(path))  # what --config_path=<file> decodes to (train_config_errors)
     rows = {name: split_row_source(name, source) for name, source in cfg.policies.items() if source != "builtin"}
     text = path.read_text()
     errors = []
