@@ -30,7 +30,7 @@ OWN_COMMANDS = {
     "lerobot-diffuser-label-returns": "lerobot_diffuser.returns.label:main",
 }
 # LeRobot's scripts that `run_cli` also calls in this process (their entry points in lerobot's
-# entry_points.txt). Each still starts its DataLoader workers (fork, LeRobot's default context) and its
+# entry_points.txt). Each still starts its DataLoader workers (in LeRobot's default context, spawn) and its
 # vector envs; the subprocess, spawned workers and signals are tested where they are the point:
 # tests/test_lerobot_defaults.py, test_accelerate.py, test_cli_errors.py, test_eval_integrity.py.
 # lerobot-record and lerobot-rollout keep their process: they drive a robot in wall-clock time.
