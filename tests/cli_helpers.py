@@ -1,9 +1,13 @@
 """Run LeRobot's and our console scripts as a user would."""
 
 import importlib.util
+import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
+
+from filelock import FileLock
 
 BIN = Path(sys.executable).parent
 
@@ -148,3 +152,21 @@ def eval_args(checkpoint: Path, output_dir: Path, *env_flags: str) -> list[str]:
         "--policy.device=cpu",
         f"--output_dir={output_dir}",
     ]
+
+
+def built_once(tmp_path_factory, name: str, build) -> Path:
+    """`build(folder)` once per test run, for every pytest-xdist worker: the first worker to ask builds
+    under a file lock in the run's shared temporary folder, the others wait for it and read the same
+    files. What it builds is read-only to the tests (each writes its own outputs elsewhere)."""
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        base = base.parent  # .../pytest-N/popen-gwK -> .../pytest-N, one folder per run
+    folder = base / "built_once" / name
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    with FileLock(str(folder) + ".lock"):
+        if not (folder.parent / f"{name}.done").exists():
+            shutil.rmtree(folder, ignore_errors=True)  # a build that failed half-way in another worker
+            folder.mkdir()
+            build(folder)
+            (folder.parent / f"{name}.done").touch()
+    return folder

@@ -2,10 +2,12 @@ import os
 from pathlib import Path
 
 import pytest
+from cli_helpers import built_once
 
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("WANDB_MODE", "disabled")
+
 
 @pytest.fixture(scope="session")
 def pusht_image_dataset(tmp_path_factory) -> Path:
@@ -13,9 +15,8 @@ def pusht_image_dataset(tmp_path_factory) -> Path:
     success, labelled with returns-to-go by lerobot-diffuser-label-returns."""
     from lerobot_diffuser.pusht_data import collect_and_label_pusht
 
-    root = tmp_path_factory.mktemp("data") / "pusht_image"
-    collect_and_label_pusht(root, episodes=3, max_steps=24, with_images=True)
-    return root
+    build = lambda folder: collect_and_label_pusht(folder / "pusht_image", episodes=3, max_steps=24, with_images=True)  # noqa: E731
+    return built_once(tmp_path_factory, "pusht_image", build) / "pusht_image"
 
 
 @pytest.fixture(scope="session")
@@ -23,9 +24,8 @@ def pusht_state_dataset(tmp_path_factory) -> Path:
     """The same, state-only (agent position + environment state, no camera): the papers' setting."""
     from lerobot_diffuser.pusht_data import collect_and_label_pusht
 
-    root = tmp_path_factory.mktemp("data") / "pusht_state"
-    collect_and_label_pusht(root, episodes=3, max_steps=24, with_images=False)
-    return root
+    build = lambda folder: collect_and_label_pusht(folder / "pusht_state", episodes=3, max_steps=24, with_images=False)  # noqa: E731
+    return built_once(tmp_path_factory, "pusht_state", build) / "pusht_state"
 
 
 from cli_helpers import SIM_EPISODE_S, SIM_FPS, SIM_RESET_S  # noqa: E402
@@ -37,16 +37,17 @@ def sim_recording(tmp_path_factory):
     the scripted expert as teleoperator (--teleop.type=robosuite_expert): (dataset root, the arm's log)."""
     from cli_helpers import run_cli
 
-    base = tmp_path_factory.mktemp("robot")
-    root, log = base / "sim_reach", base / "record.jsonl"
-    run_cli(
-        "lerobot-record", "--robot.type=robosuite_panda", "--robot.id=sim", f"--robot.episode_time_s={SIM_EPISODE_S}",
-        f"--robot.reset_time_s={SIM_RESET_S}", f"--robot.log_path={log}", "--teleop.type=robosuite_expert",
-        "--dataset.repo_id=local/sim_reach", f"--dataset.root={root}", f"--dataset.fps={SIM_FPS}",
-        f"--dataset.episode_time_s={SIM_EPISODE_S}", f"--dataset.reset_time_s={SIM_RESET_S}", "--dataset.num_episodes=2",
-        "--dataset.single_task=reach the target", "--dataset.push_to_hub=false", "--play_sounds=false",
-    )
-    return root, log
+    def build(base):
+        run_cli(
+            "lerobot-record", "--robot.type=robosuite_panda", "--robot.id=sim", f"--robot.episode_time_s={SIM_EPISODE_S}",
+            f"--robot.reset_time_s={SIM_RESET_S}", f"--robot.log_path={base / 'record.jsonl'}", "--teleop.type=robosuite_expert",
+            "--dataset.repo_id=local/sim_reach", f"--dataset.root={base / 'sim_reach'}", f"--dataset.fps={SIM_FPS}",
+            f"--dataset.episode_time_s={SIM_EPISODE_S}", f"--dataset.reset_time_s={SIM_RESET_S}", "--dataset.num_episodes=2",
+            "--dataset.single_task=reach the target", "--dataset.push_to_hub=false", "--play_sounds=false",
+        )
+
+    base = built_once(tmp_path_factory, "robot", build)
+    return base / "sim_reach", base / "record.jsonl"
 
 
 @pytest.fixture(scope="session")
@@ -56,20 +57,20 @@ def sim_checkpoints(sim_recording, tmp_path_factory):
     from cli_helpers import TINY_POLICY_FLAGS, run_cli
 
     root, _ = sim_recording
-    base = tmp_path_factory.mktemp("robot_train")
-    labelled = base / "sim_reach_rtg"
-    run_cli(
-        "lerobot-diffuser-label-returns", "--repo_id=local/sim_reach", f"--root={root}",
-        "--output_repo_id=local/sim_reach_rtg", f"--output_root={labelled}", "--reward.type=sparse_success",
-        "--reward.successful_episodes=[0,1]",
-    )
-    out = {}
-    for policy_type, repo_id, data in (("diffuser", "local/sim_reach", root), ("decision_diffuser", "local/sim_reach_rtg", labelled)):
+    def build(base):
+        labelled = base / "sim_reach_rtg"
         run_cli(
-            "lerobot-train", f"--policy.type={policy_type}", f"--dataset.repo_id={repo_id}", f"--dataset.root={data}",
-            "--policy.push_to_hub=false", "--steps=2", "--batch_size=4", "--save_freq=2", "--wandb.enable=false",
-            "--num_workers=0",  # LeRobot's default workers on a recording like this one: tests/test_user_datasets.py (so101)
-            f"--output_dir={base / policy_type}", *TINY_POLICY_FLAGS,
+            "lerobot-diffuser-label-returns", "--repo_id=local/sim_reach", f"--root={root}",
+            "--output_repo_id=local/sim_reach_rtg", f"--output_root={labelled}", "--reward.type=sparse_success",
+            "--reward.successful_episodes=[0,1]",
         )
-        out[policy_type] = base / policy_type / "checkpoints" / "last" / "pretrained_model"
-    return out
+        for policy_type, repo_id, data in (("diffuser", "local/sim_reach", root), ("decision_diffuser", "local/sim_reach_rtg", labelled)):
+            run_cli(
+                "lerobot-train", f"--policy.type={policy_type}", f"--dataset.repo_id={repo_id}", f"--dataset.root={data}",
+                "--policy.push_to_hub=false", "--steps=2", "--batch_size=4", "--save_freq=2", "--wandb.enable=false",
+                "--num_workers=0",  # LeRobot's default workers on a recording like this one: tests/test_user_datasets.py (so101)
+                f"--output_dir={base / policy_type}", *TINY_POLICY_FLAGS,
+            )
+
+    base = built_once(tmp_path_factory, "robot_train", build)
+    return {policy_type: base / policy_type / "checkpoints" / "last" / "pretrained_model" for policy_type in ("diffuser", "decision_diffuser")}

@@ -1,6 +1,8 @@
 """A newcomer's mistakes, one per command: each ends with one `error:` sentence as the last line,
 exit status 2, no traceback and nothing written; the logs say each thing once; every flag of our
-configs has help text. Each case runs the installed console script, as the user does."""
+configs has help text. One case per console script runs the installed script in a process of its own,
+as the user does; the others call its `main()` in this process (`run_in_process`, through the same
+`sys.excepthook` that ends the script): a process of its own pays LeRobot's import, about 10 s of CPU."""
 
 import dataclasses
 import io
@@ -12,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from cli_helpers import BIN
+from cli_helpers import BIN, LEROBOT_COMMANDS, OWN_COMMANDS, run_in_process
 from draccus.utils import is_choice_type
 
 from lerobot_diffuser.data.check import DatasetDamagedError, check_dataset_files
@@ -27,7 +29,15 @@ from lerobot_diffuser.returns.specs import CompositeReward, DatasetReward, Spars
 from lerobot_diffuser.robots import RobosuiteExpertConfig, RobosuitePandaConfig
 
 
-def run_command(command: str, *args: str, home: Path, cwd: Path | None = None) -> tuple[subprocess.CompletedProcess, list[str]]:
+def run_command(
+    command: str, *args: str, home: Path, cwd: Path | None = None, process: bool = False
+) -> tuple[subprocess.CompletedProcess, list[str]]:
+    """The command's result and stderr lines. `process=True` (one test per console script here, and any
+    script `run_in_process` does not know): the installed script in a process of its own, which is what
+    ends in one line through `sys.excepthook`; otherwise its `main()` in this process, through the same hook."""
+    if not process and (command in OWN_COMMANDS or command in LEROBOT_COMMANDS):
+        result = run_in_process(command, *args)
+        return result, result.stderr.strip().splitlines()
     env = {**os.environ, "HF_LEROBOT_HOME": str(home / "hf_lerobot_home")}
     result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=300, env=env, cwd=cwd)
     return result, result.stderr.strip().splitlines()
@@ -72,6 +82,7 @@ def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
     result, lines = run_command(
         "lerobot-train", "--policy.type=diffuser", "--policy.horizon=15", "--dataset.repo_id=local/x",
         f"--dataset.root={tmp_path / 'data'}", f"--output_dir={tmp_path / 'out'}", home=tmp_path,
+        process=True,
     )
     assert_one_line_error(
         result, lines,
@@ -138,7 +149,7 @@ def test_policy_server_bad_flag(tmp_path):
 
 def test_collect_root_that_is_a_file(tmp_path):
     (tmp_path / "notes.txt").write_text("mine")
-    result, lines = run_command("lerobot-diffuser-collect", f"--root={tmp_path / 'notes.txt'}", home=tmp_path)
+    result, lines = run_command("lerobot-diffuser-collect", f"--root={tmp_path / 'notes.txt'}", home=tmp_path, process=True)
     assert_one_line_error(
         result, lines,
         f"--root={tmp_path / 'notes.txt'} is a file; the dataset needs a folder. Pass a new folder or one holding a dataset.",
@@ -152,7 +163,7 @@ def test_lerobot_eval_prints_the_feasibility_configs_own_message(tmp_path):
     DiffuserConfig(device="cpu")._save_pretrained(checkpoint)
     result, lines = run_command(
         "lerobot-eval", f"--policy.path={checkpoint}", "--env.type=robosuite", "--policy.feasibility.fallback=hold",
-        f"--output_dir={tmp_path / 'eval'}", home=tmp_path,
+        f"--output_dir={tmp_path / 'eval'}", home=tmp_path, process=True,
     )
     assert_one_line_error(
         result, lines,
@@ -165,7 +176,7 @@ def test_lerobot_eval_prints_the_feasibility_configs_own_message(tmp_path):
 def test_label_returns_without_reward_type_lists_the_choices(tiny_dataset, tmp_path):
     result, lines = run_command(
         "lerobot-diffuser-label-returns", "--repo_id=local/tiny", f"--root={tiny_dataset}",
-        f"--output_root={tmp_path / 'out'}", home=tmp_path,
+        f"--output_root={tmp_path / 'out'}", home=tmp_path, process=True,
     )
     assert_one_line_error(result, lines, "--reward.type is required: one of dataset, sparse_success, composite.")
     assert not (tmp_path / "out").exists()

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from cli_helpers import eval_args, run_cli, train_args
+from cli_helpers import built_once, eval_args, run_cli, train_args
 
 from lerobot_diffuser.data.collect import CollectConfig, CollectionError, collect
 from lerobot_diffuser.data.experts import ExpertConfig, make_expert
@@ -29,18 +29,19 @@ EXPECTED_FEATURES = {
 
 @pytest.fixture(scope="module")
 def obstacle_reach_dataset(tmp_path_factory) -> Path:
-    root = tmp_path_factory.mktemp("collect") / "obstacle_reach"
-    run_cli(
-        "lerobot-diffuser-collect",
-        "--env.type=robosuite",
-        "--env.task=ObstacleReach",
-        "--env.episode_length=40",
-        "--episodes=2",
-        f"--repo_id={REPO_ID}",
-        f"--root={root}",
-        "--seed=0",
-    )
-    return root
+    def build(base):
+        run_cli(
+            "lerobot-diffuser-collect",
+            "--env.type=robosuite",
+            "--env.task=ObstacleReach",
+            "--env.episode_length=40",
+            "--episodes=2",
+            f"--repo_id={REPO_ID}",
+            f"--root={base / 'obstacle_reach'}",
+            "--seed=0",
+        )
+
+    return built_once(tmp_path_factory, "obstacle_reach_dataset", build) / "obstacle_reach"
 
 
 def _frames(root: Path) -> pd.DataFrame:

@@ -15,7 +15,7 @@ import typing
 from pathlib import Path
 
 import pytest
-from cli_helpers import BIN, OWN_COMMANDS, run_cli, run_in_process, train_args
+from cli_helpers import BIN, LEROBOT_COMMANDS, OWN_COMMANDS, run_cli, run_in_process, train_args
 
 from lerobot_diffuser.errors import EvaluationError
 from lerobot_diffuser.evaluation.config import ExpertBaselineConfig, FailureRulesConfig, MPCConfig
@@ -25,9 +25,10 @@ ENV = ["--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state
 
 
 def run(command: str, *args: str, timeout: int = 600) -> tuple[subprocess.CompletedProcess, list[str]]:
-    """A command's result and its stderr lines: ours in this process (`run_in_process`; what each
-    installed script does as a process, tests/test_cli_errors.py), LeRobot's as a subprocess."""
-    if command in OWN_COMMANDS:
+    """A command's result and its stderr lines: ours and LeRobot's train and eval in this process
+    (`run_in_process`; what each installed script does as a process, tests/test_cli_errors.py), any
+    other as a subprocess."""
+    if command in OWN_COMMANDS or command in LEROBOT_COMMANDS:
         result = run_in_process(command, *args)
         return result, result.stderr.strip().splitlines()
     result = subprocess.run([str(BIN / command), *args], capture_output=True, text=True, timeout=timeout)

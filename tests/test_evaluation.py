@@ -8,7 +8,7 @@ import time
 
 import pandas as pd
 import pytest
-from cli_helpers import BIN, run_cli, run_in_process, train_args
+from cli_helpers import BIN, built_once, run_cli, run_in_process, train_args
 
 ENV = ["--env.type=robosuite", "--env.task=ObstacleReach", "--env.obs_type=state"]
 ARTIFACT = ("config.json", "seeds.json", "metrics.json", "episodes.parquet", "failures.json", "report.md",
@@ -22,14 +22,15 @@ def reach_checkpoint(tmp_path_factory):
     from lerobot_diffuser.data.collect import CollectConfig, collect
     from lerobot_diffuser.envs import RobosuiteEnvConfig
 
-    base = tmp_path_factory.mktemp("eval")
-    env_config = RobosuiteEnvConfig(task="ObstacleReach", obs_type="state", episode_length=40)
-    collect(CollectConfig(env=env_config, episodes=2, repo_id="local/reach_state", root=base / "data"))
-    run_cli("lerobot-train", *train_args(
-        "diffuser", base / "data", base / "train", 2, "--policy.num_candidates=3",
-        "--policy.feasibility.collision=true", repo_id="local/reach_state",
-    ))
-    return base / "train"
+    def build(base):
+        env_config = RobosuiteEnvConfig(task="ObstacleReach", obs_type="state", episode_length=40)
+        collect(CollectConfig(env=env_config, episodes=2, repo_id="local/reach_state", root=base / "data"))
+        run_cli("lerobot-train", *train_args(
+            "diffuser", base / "data", base / "train", 2, "--policy.num_candidates=3",
+            "--policy.feasibility.collision=true", repo_id="local/reach_state",
+        ))
+
+    return built_once(tmp_path_factory, "reach_checkpoint", build) / "train"
 
 
 def eval_args(checkpoint, out, *extra):
@@ -44,10 +45,11 @@ def _metrics_without_latency(out):
 
 @pytest.fixture(scope="module")
 def first_run(reach_checkpoint, tmp_path_factory):
-    out = tmp_path_factory.mktemp("runs") / "run"
-    result = run_cli("lerobot-diffuser-eval", *eval_args(reach_checkpoint, out, "--rerun=true"))
-    assert "artifact in" in result.stdout.splitlines()[-1]
-    return out
+    def build(base):
+        result = run_cli("lerobot-diffuser-eval", *eval_args(reach_checkpoint, base / "run", "--rerun=true"))
+        assert "artifact in" in result.stdout.splitlines()[-1]
+
+    return built_once(tmp_path_factory, "first_run", build) / "run"
 
 
 def test_artifact_replay_rerun_and_determinism(reach_checkpoint, first_run, tmp_path):

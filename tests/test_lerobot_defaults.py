@@ -24,10 +24,11 @@ CPU each here), so these tests pay it where it is the point.
 import json
 import os
 import subprocess
+from unittest import mock
 
 import pytest
 import torch
-from cli_helpers import BIN, TINY_POLICY_FLAGS, eval_args, run_cli
+from cli_helpers import BIN, TINY_POLICY_FLAGS, eval_args, run_cli, run_in_process
 from policy_helpers import current_observation, policy_and_batch
 from safetensors.torch import load_file
 
@@ -40,8 +41,12 @@ def _train(dataset_root, out, *flags: str, env: dict | None = None) -> subproces
         f"--dataset.repo_id={REPO_ID}", f"--dataset.root={dataset_root}", "--policy.push_to_hub=false",
         "--wandb.enable=false", "--steps=2", "--log_freq=1", f"--output_dir={out}", *flags,
     ]
-    result = subprocess.run([str(BIN / "lerobot-train"), *args], capture_output=True, text=True, timeout=600,
-                            env={**os.environ, **(env or {})})
+    if "--num_workers=0" in flags:  # no worker, nothing of the process tested: LeRobot's main() here, under `env`
+        with mock.patch.dict(os.environ, env or {}):
+            result = run_in_process("lerobot-train", *args)
+    else:  # LeRobot's own process: its spawned workers import what a user's do, under the environment given
+        result = subprocess.run([str(BIN / "lerobot-train"), *args], capture_output=True, text=True, timeout=600,
+                                env={**os.environ, **(env or {})})
     assert result.returncode == 0, f"lerobot-train {' '.join(args)}\n{result.stderr[-5000:]}"
     return result
 
@@ -133,11 +138,11 @@ def test_image_transforms_amp_and_an_episode_subset(policy_type, pusht_image_dat
 
 @pytest.mark.parametrize("policy_type", ["diffuser", "decision_diffuser"])
 def test_compile_model_is_refused_in_one_line(policy_type, pusht_state_dataset, tmp_path):
-    result = subprocess.run(
-        [str(BIN / "lerobot-train"), f"--policy.type={policy_type}", f"--dataset.repo_id={REPO_ID}",
-         f"--dataset.root={pusht_state_dataset}", "--policy.push_to_hub=false", "--policy.compile_model=true",
-         f"--output_dir={tmp_path / 'out'}"],
-        capture_output=True, text=True, timeout=300,
+    # In this process (the installed script's one-line exit through sys.excepthook: tests/test_cli_errors.py).
+    result = run_in_process(
+        "lerobot-train", f"--policy.type={policy_type}", f"--dataset.repo_id={REPO_ID}",
+        f"--dataset.root={pusht_state_dataset}", "--policy.push_to_hub=false", "--policy.compile_model=true",
+        f"--output_dir={tmp_path / 'out'}",
     )
     assert result.returncode == 2, result.stderr[-3000:]
     last = result.stderr.strip().splitlines()[-1]

@@ -50,7 +50,9 @@ def test_lerobot_record_on_the_simulated_arm_records_one_scene_per_episode(sim_r
 @pytest.mark.parametrize("policy_type, inference", [("diffuser", "sync"), ("decision_diffuser", "sync"), ("diffuser", "rtc")])
 def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, inference, sim_checkpoints, tmp_path):
     log = tmp_path / "rollout.jsonl"
-    duration = 5
+    # Seconds of LeRobot's loop: enough for a loaded machine's first plan (a whole suite on 2 cores took 0.75 s for
+    # a sync plan, and RTC's background thread had delivered no chunk in 5 s once).
+    duration = 15 if inference == "rtc" else 8
     returns = policy_type == "diffuser" and inference == "sync"
     result = run_cli(
         "lerobot-rollout", "--strategy.type=base", f"--policy.path={sim_checkpoints[policy_type]}",
@@ -67,7 +69,7 @@ def test_lerobot_rollout_runs_a_planner_on_the_simulated_arm(policy_type, infere
     assert summary["ticks"] == summary["commands"] + summary["held_ticks"] + summary["position_targets"]
     # That a planned action reached the arm through LeRobot's loop is what holds on any machine. How many did in
     # the `duration` s depends on the load: a loaded CI run (the whole suite on 2 cores) got 1 command of Decision
-    # Diffuser's first chunk in the 5 s, and RTC's background thread may deliver its first chunk near the end. That a
+    # Diffuser's first chunk in 5 s, and RTC's background thread may deliver its first chunk near the end. That a
     # chunk of n_action_steps is executed before replanning is tested in-process
     # (tests/test_policies.py::test_select_action_replans_every_n_action_steps), the prefix inpainting too
     # (test_real_time_chunking_inpaints_the_actions_run_while_planning), and the wall-clock rate is measured by

@@ -9,7 +9,7 @@ import subprocess
 import draccus
 import pytest
 import torch
-from cli_helpers import BIN, TINY_POLICY_FLAGS
+from cli_helpers import TINY_POLICY_FLAGS, run_cli, run_in_process
 from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
 from lerobot.policies.factory import make_pre_post_processors
 from real_schemas import SCHEMAS, build
@@ -31,7 +31,7 @@ def _train(schema, root, out, policy_type: str, *flags: str) -> subprocess.Compl
         "--policy.push_to_hub=false", "--wandb.enable=false", "--steps=1", f"--output_dir={out}",
         *TINY_POLICY_FLAGS, SMALL_FRAMES, *flags,
     ]
-    return subprocess.run([str(BIN / "lerobot-train"), *args], capture_output=True, text=True, timeout=600)
+    return run_in_process("lerobot-train", *args)  # LeRobot's main() here; its workers are spawned as ever
 
 
 def _label(schema, raw_root, labelled_root, *flags: str):
@@ -88,13 +88,9 @@ def test_a_users_dataset_labels_trains_and_plans(name, tmp_path):
 def pusht_checkpoint(pusht_image_dataset, tmp_path_factory):
     """A decision_diffuser trained on 96x96 frames, without resize_shape."""
     out = tmp_path_factory.mktemp("camera_size") / "train"
-    result = subprocess.run(
-        [str(BIN / "lerobot-train"), "--policy.type=decision_diffuser", "--dataset.repo_id=local/pusht_scripted",
-         f"--dataset.root={pusht_image_dataset}", "--policy.push_to_hub=false", "--policy.device=cpu", "--steps=1",
-         "--batch_size=4", "--num_workers=0", "--wandb.enable=false", f"--output_dir={out}", *TINY_POLICY_FLAGS],
-        capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr[-3000:]
+    run_cli("lerobot-train", "--policy.type=decision_diffuser", "--dataset.repo_id=local/pusht_scripted",
+            f"--dataset.root={pusht_image_dataset}", "--policy.push_to_hub=false", "--policy.device=cpu", "--steps=1",
+            "--batch_size=4", "--num_workers=0", "--wandb.enable=false", f"--output_dir={out}", *TINY_POLICY_FLAGS)
     return out / "checkpoints" / "last" / "pretrained_model"
 
 
