@@ -220,20 +220,21 @@ def _terminate_after_first_part(command: list[str], ready) -> subprocess.Complet
 
 def test_sigterm_leaves_a_valid_artifact_that_resume_completes(tmp_path):
     out = tmp_path / "terminated"
-    args = [*ENV, "--policies={expert: builtin}", "--seeds=3:63", "--max_steps=40", f"--output_dir={out}"]
+    # 20 episodes: one parquet per finished episode, the signal goes at the first, 19 are left to resume.
+    args = [*ENV, "--policies={expert: builtin}", "--seeds=3:23", "--max_steps=40", f"--output_dir={out}"]
     result = _terminate_after_first_part([str(BIN / "lerobot-diffuser-eval"), *args],
                                          lambda: len(list((out / "parts").glob("*.parquet"))) >= 1)
     assert result.returncode != 0, f"finished before the signal: give it more seeds\n{result.stderr[-1500:]}"
     assert "holds a valid artifact of the finished episodes" in result.stderr.strip().splitlines()[-1], result.stderr[-2000:]
     rows = json.loads((out / "metrics.json").read_text())["rows"]
-    assert 1 <= rows["expert|none"]["n_episodes"] < 60
+    assert 1 <= rows["expert|none"]["n_episodes"] < 20
     run_cli("lerobot-diffuser-eval", *args, "--resume=true")
-    assert json.loads((out / "metrics.json").read_text())["rows"]["expert|none"]["n_episodes"] == 60
+    assert json.loads((out / "metrics.json").read_text())["rows"]["expert|none"]["n_episodes"] == 20
 
 
 def test_sigterm_in_the_collector_keeps_the_finished_episodes(tmp_path):
     root = tmp_path / "ds"
-    args = ["--env.obs_type=state", "--env.episode_length=30", "--episodes=60", f"--root={root}"]
+    args = ["--env.obs_type=state", "--env.episode_length=30", "--episodes=20", f"--root={root}"]  # the signal at the first
     episodes = root / "meta" / "collection_episodes.jsonl"
     result = _terminate_after_first_part([str(BIN / "lerobot-diffuser-collect"), *args],
                                          lambda: episodes.exists() and episodes.read_text().count("\n") >= 1)
@@ -241,7 +242,7 @@ def test_sigterm_in_the_collector_keeps_the_finished_episodes(tmp_path):
     last = result.stderr.strip().splitlines()[-1]
     assert "complete episodes" in last and "--resume=true" in last, result.stderr[-2000:]
     run_cli("lerobot-diffuser-collect", *args, "--resume=true")
-    assert json.loads((root / "meta" / "info.json").read_text())["total_episodes"] == 60
+    assert json.loads((root / "meta" / "info.json").read_text())["total_episodes"] == 20
 
 
 def test_an_interrupt_inside_a_simulator_step_is_raised_when_the_step_returns():
