@@ -7,6 +7,13 @@ from cli_helpers import built_once
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("WANDB_MODE", "disabled")
+# One torch (OpenMP) thread per pytest-xdist worker, and in every process a test starts (they inherit
+# it): `make test` runs a worker per core, and torch's default of a thread per core in each of them
+# oversubscribes the cores (a tiny model's step then waits on its threads: the suite's slowest cause on
+# 2 cores). Set before torch is imported; the thread count changes no sample or weight a test compares,
+# each comparison runs both sides under it.
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 @pytest.fixture(scope="session")
