@@ -2,12 +2,12 @@
 
 import hashlib
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from cli_helpers import run_in_process
 from lerobot.datasets import LeRobotDataset
 from lerobot.utils.constants import ACTION, OBS_STATE, REWARD, SUCCESS
 
@@ -22,7 +22,6 @@ from lerobot_diffuser.returns.label import (
     LabelReturnsConfig,
     discounted_return_to_go,
     label_returns,
-    main,
 )
 from lerobot_diffuser.returns.specs import (
     CompositeReward,
@@ -288,25 +287,29 @@ def test_a_failed_write_leaves_no_partial_output(source, tmp_path, monkeypatch):
     assert [p.name for p in tmp_path.iterdir()] == ["out"]
 
 
-def test_command_line_flags(source, tmp_path, monkeypatch, capsys):
-    argv = [
-        "lerobot-diffuser-label-returns", "--repo_id=local/source", f"--root={source}",
+COMMAND = "lerobot-diffuser-label-returns"
+
+
+def test_command_line_flags(source, tmp_path):
+    """The command's main() as the installed script runs it (in this process: `run_in_process` puts back
+    the root logger LeRobot's init_logging replaces, whose handler would write to this test's closed
+    capture in later tests)."""
+    args = [
+        "--repo_id=local/source", f"--root={source}",
         f"--output_root={tmp_path / 'out'}", "--reward.type=composite", "--reward.success_bonus=0",
         "--reward.time_penalty=0.25", "--reward.collision_penalty=0", "--reward.dataset_reward_weight=2.0",
         "--discount=1.0",
     ]
-    monkeypatch.setattr(sys, "argv", argv)
-    main()
-    assert "wrote local/source_rtg to" in capsys.readouterr().out
+    result = run_in_process(COMMAND, *args)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "wrote local/source_rtg to" in result.stdout
     metadata = load_return_metadata(tmp_path / "out")
     assert metadata["reward_spec"]["type"] == "composite" and metadata["reward_spec"]["time_penalty"] == 0.25
     assert metadata["episode_returns"] == pytest.approx({0: 2 * 2.0 - 4 * 0.25, 1: 2 * 1.5 - 3 * 0.25})
 
-    monkeypatch.setattr(sys, "argv", [*argv[:3], f"--output_root={tmp_path / 'out2'}", "--reward.type=dataset", "--discount=2"])
-    with pytest.raises(SystemExit) as exit_info:
-        main()
-    assert exit_info.value.code == 2
-    assert "error: --discount=2.0" in capsys.readouterr().err
+    result = run_in_process(COMMAND, *args[:2], f"--output_root={tmp_path / 'out2'}", "--reward.type=dataset", "--discount=2")
+    assert result.returncode == 2
+    assert "error: --discount=2.0" in result.stderr
     assert not (tmp_path / "out2").exists()
 
 
