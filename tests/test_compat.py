@@ -157,3 +157,51 @@ def test_lerobots_own_config_errors_are_lerobots_with_the_plugin(pusht_state_dat
         outcomes.append((result.returncode, lines[-1] if lines else ""))
     assert outcomes[0] == outcomes[1]
     assert outcomes[0][0] != 0
+
+
+def test_the_dataset_layout_is_what_lerobot_writes_and_reads(tmp_path):
+    """compat.dataset_layout, pinned to LeRobot's files: it finds the frame and episode files LeRobot's
+    writer made, its frame columns are LeRobot's rows, and a column it adds to the episodes table is read
+    back by LeRobot's metadata loader (as the return labeller's episode return is)."""
+    import json
+
+    import numpy as np
+    from lerobot.datasets import LeRobotDataset, LeRobotDatasetMetadata
+
+    from lerobot_diffuser.compat import dataset_layout
+
+    root, camera = tmp_path / "layout", "observation.images.up"
+    features = {
+        "observation.state": {"dtype": "float32", "shape": (2,), "names": None},
+        "action": {"dtype": "float32", "shape": (2,), "names": None},
+        camera: {"dtype": "video", "shape": (64, 64, 3), "names": ["height", "width", "channels"]},
+    }
+    dataset = LeRobotDataset.create("local/layout", fps=10, features=features, root=root, use_videos=True)
+    frame = 0
+    for length in (3, 4):
+        for _ in range(length):
+            dataset.add_frame({"observation.state": np.zeros(2, np.float32), "action": np.full(2, frame, np.float32),
+                               camera: np.zeros((64, 64, 3), np.uint8), "task": "reach"})
+            frame += 1
+        dataset.save_episode()
+    dataset.finalize()
+
+    meta = LeRobotDatasetMetadata("local/layout", root=root)
+    info = json.loads((root / "meta" / "info.json").read_text())
+    assert dataset_layout.data_files(root) == sorted({root / meta.get_data_file_path(ep) for ep in (0, 1)})
+    assert dataset_layout.episode_files(root)
+    referenced = set().union(*(dataset_layout.referenced_files(path, info) for path in dataset_layout.episode_files(root)))
+    assert referenced == {str(meta.get_data_file_path(ep)) for ep in (0, 1)} | {
+        str(meta.get_video_file_path(ep, camera)) for ep in (0, 1)}
+    assert sum(dataset_layout.parquet_rows(path) for path in dataset_layout.data_files(root)) == meta.total_frames == 7
+
+    table = dataset_layout.read_frame_columns(root, ["episode_index", "action"])
+    rows = LeRobotDataset("local/layout", root=root, video_backend="pyav").hf_dataset.with_format(None)
+    assert table["episode_index"].to_pylist() == rows["episode_index"] == [0, 0, 0, 1, 1, 1, 1]
+    assert table["action"].to_pylist() == rows["action"]
+
+    def add(table) -> None:
+        table["returns/test"] = [float(ep) + 0.5 for ep in table["episode_index"]]
+
+    dataset_layout.rewrite_episode_files(root, add)
+    assert LeRobotDatasetMetadata("local/layout", root=root).episodes["returns/test"] == [0.5, 1.5]

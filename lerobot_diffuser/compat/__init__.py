@@ -8,6 +8,7 @@ behaves, lives in this folder, and is scoped to our policies, configs and comman
 | `draccus_errors` | draccus's `decode_dataclass`, `decode_choice_class`, `ArgumentParser.parse_known_args`, `wrappers.docstring._get_class_source`; `sys.excepthook` | our configs and commands; `UserInputError` only |
 | `training_windows` | `lerobot.datasets.factory.resolve_delta_timestamps` (wrapped) | configs with `delta_indices_for` (our planners) |
 | `dataset_queries` | `DatasetReader.__init__` (wrapped) and `_query_hf_dataset` (per reader) | datasets loaded for our planners; others with `LEROBOT_DIFFUSER_FAST_QUERIES=1` |
+| `dataset_layout` | LeRobot's v3 file layout (`data/`, `meta/episodes/` parquet files): a few frame columns, parquet footers, a column added to the episodes table | the return labeller and the dataset check |
 | `lerobot_internals` | `_make_noise_scheduler`, `NormalizerProcessorStep._apply_transform` / `_tensor_stats`, `policy._queues`, `DiffusionPolicy.diffusion.num_inference_steps` | read only |
 
 `LEROBOT_VERSION` is the LeRobot release these were written against (pyproject pins it);

@@ -3,16 +3,16 @@ is reported in one sentence that names the file and what to do, not as a traceba
 inside HF `datasets` (a truncated parquet file surfaces there as a 170-line `DatasetGenerationError`).
 
 Reads only metadata: meta/info.json, the parquet footers, and which data / video files the episodes
-point to.
+point to (LeRobot's file layout is read in `lerobot_diffuser.compat.dataset_layout`).
 """
 
 import json
 from pathlib import Path
 
-import pyarrow.parquet as pq
 from lerobot.datasets.io_utils import load_info
 from lerobot.datasets.utils import DATA_DIR, DEFAULT_TASKS_PATH, EPISODES_DIR, INFO_PATH
 
+from lerobot_diffuser.compat import dataset_layout
 from lerobot_diffuser.errors import UserInputError
 
 _INFO_KEYS = ("codebase_version", "fps", "features", "total_episodes", "total_frames", "data_path")
@@ -30,7 +30,7 @@ def check_dataset_files(root: str | Path, fix: str = DOWNLOAD_AGAIN) -> dict:
     """
     root = Path(root)
     info = _read_info(root, fix)
-    episode_files = sorted((root / EPISODES_DIR).glob("*/*.parquet"))
+    episode_files = dataset_layout.episode_files(root)
     if info["total_episodes"] > 0 and not episode_files:
         raise _damaged(fix, root, EPISODES_DIR, "is missing or empty")
     if info["total_episodes"] > 0 and not (root / DEFAULT_TASKS_PATH).is_file():
@@ -39,27 +39,17 @@ def check_dataset_files(root: str | Path, fix: str = DOWNLOAD_AGAIN) -> dict:
         if path.exists():
             _parquet_rows(root, path, fix)
 
-    video_keys = [key for key, ft in info["features"].items() if ft["dtype"] == "video"]
     referenced = set()
     for path in episode_files:
-        columns = ["data/chunk_index", "data/file_index"]
-        for key in video_keys:
-            columns += [f"videos/{key}/chunk_index", f"videos/{key}/file_index"]
         try:
-            table = pq.read_table(path, columns=columns).to_pydict()
+            referenced |= dataset_layout.referenced_files(path, info)
         except Exception as error:  # a column the episodes table should have
             raise _damaged(fix, root, path, f"lacks the episode index columns ({_first_line(error)})") from None
-        for chunk, file in zip(table["data/chunk_index"], table["data/file_index"], strict=True):
-            referenced.add(info["data_path"].format(chunk_index=chunk, file_index=file))
-        for key in video_keys:
-            chunks, files = table[f"videos/{key}/chunk_index"], table[f"videos/{key}/file_index"]
-            for chunk, file in zip(chunks, files, strict=True):
-                referenced.add(info["video_path"].format(video_key=key, chunk_index=chunk, file_index=file))
     for relative in sorted(referenced):
         if not (root / relative).is_file():
             raise _damaged(fix, root, relative, "is missing (meta/episodes refers to it)")
 
-    frames = sum(_parquet_rows(root, path, fix) for path in sorted((root / DATA_DIR).glob("*/*.parquet")))
+    frames = sum(_parquet_rows(root, path, fix) for path in dataset_layout.data_files(root))
     if frames != info["total_frames"]:
         raise _damaged(fix, root, INFO_PATH, f"says {info['total_frames']} frames but {DATA_DIR}/ holds {frames}")
     return info
@@ -93,7 +83,7 @@ def _read_info(root: Path, fix: str) -> dict:
 
 def _parquet_rows(root: Path, path: Path, fix: str) -> int:
     try:
-        return pq.read_metadata(path).num_rows
+        return dataset_layout.parquet_rows(path)
     except Exception as error:  # ArrowInvalid for a truncated file, OSError for an unreadable one
         raise _damaged(fix, root, path, f"is not a readable parquet file ({_first_line(error)})") from None
 

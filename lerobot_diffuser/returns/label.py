@@ -23,20 +23,18 @@ from pathlib import Path
 
 import draccus
 import numpy as np
-import pandas as pd
 import pyarrow as pa
 import pyarrow.compute as pc
-import pyarrow.parquet as pq
 from lerobot.datasets import LeRobotDataset, modify_features
 from lerobot.datasets.compute_stats import aggregate_stats, compute_episode_stats
 from lerobot.datasets.io_utils import load_stats, write_stats
-from lerobot.datasets.utils import DATA_DIR, EPISODES_DIR
 from lerobot.utils.constants import HF_LEROBOT_HOME, SUCCESS
 from lerobot.utils.io_utils import write_json
 from lerobot.utils.utils import init_logging
 from tqdm import tqdm
 
 from lerobot_diffuser.cli import check_config_file, exit_on_user_error
+from lerobot_diffuser.compat import dataset_layout
 from lerobot_diffuser.data.check import check_dataset_files
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.provenance import collection_provenance
@@ -303,11 +301,7 @@ def _check_output_path(source_root: Path, output_root: Path, overwrite: bool) ->
 def _read_frame_columns(root: Path, keys: list[str]) -> dict[str, np.ndarray]:
     """episode_index, frame_index and `keys` as float64 (bool -> 0/1, null -> NaN), in the row order
     of the sorted data files, which is the order in which `modify_features` consumes new columns."""
-    tables = [
-        pq.read_table(path, columns=["episode_index", "frame_index", *keys])
-        for path in sorted((root / DATA_DIR).glob("*/*.parquet"))
-    ]
-    table = pa.concat_tables(tables)
+    table = dataset_layout.read_frame_columns(root, ["episode_index", "frame_index", *keys])
     columns = {
         "episode_index": table["episode_index"].to_numpy(),
         "frame_index": table["frame_index"].to_numpy(),
@@ -456,8 +450,7 @@ def _write_new_stats(root, new_columns, episodes, episode_returns, progress) -> 
     stats.update(aggregate_stats(list(per_episode.values())))
     write_stats(stats, root)
 
-    for path in sorted((root / EPISODES_DIR).glob("*/*.parquet")):
-        table = pd.read_parquet(path)
+    def add_columns(table) -> None:
         episode_index = table["episode_index"].astype(int)
         for key in new_columns:
             for stat in per_episode[episode_index.iloc[0]][key]:
@@ -465,7 +458,8 @@ def _write_new_stats(root, new_columns, episodes, episode_returns, progress) -> 
                 dtype = np.int64 if stat == "count" else np.float64
                 table[f"stats/{key}/{stat}"] = [per_episode[ep][key][stat].astype(dtype) for ep in episode_index]
         table[EPISODE_RETURN_KEY] = [episode_returns[ep] for ep in episode_index]
-        table.to_parquet(path)
+
+    dataset_layout.rewrite_episode_files(root, add_columns)
 
 
 def command_line(cfg: LabelReturnsConfig) -> str:
