@@ -21,7 +21,9 @@ from lerobot_diffuser.data.check import DatasetDamagedError, check_dataset_files
 from lerobot_diffuser.data.collect import CollectConfig
 from lerobot_diffuser.data.experts import ExpertConfig
 from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
+from lerobot_diffuser.evaluation.config import EvalConfig, ExpertBaselineConfig, FailureRulesConfig, MPCConfig
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
+from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
 from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserConfig
 from lerobot_diffuser.returns.label import LabelReturnsConfig
@@ -275,6 +277,31 @@ def test_every_field_has_help(config_class):
     fields = {child.name: child for child in DataclassWrapper(config_class)._children if isinstance(child, FieldWrapper)}
     missing = [name for name in _own_fields(config_class) if not (fields[name].help or "").strip()]
     assert not missing, f"{config_class.__name__}: no help text for {missing} (write a comment right above the field)"
+
+
+# Every dataclass of this package that draccus parses (the eval command's configs and the planners' base too).
+PARSED_CONFIGS = [*OUR_CONFIGS, PlannerConfig, EvalConfig, MPCConfig, ExpertBaselineConfig, FailureRulesConfig]
+
+
+@pytest.mark.parametrize("config_class", PARSED_CONFIGS, ids=lambda c: c.__name__)
+def test_draccus_finds_each_field_at_its_own_definition(config_class):
+    """draccus takes a field's --help from around the first line of the class's source that reads like
+    `name: type = default`, docstrings and methods included: a docstring entry "horizon: steps planned"
+    would take the place of the field's own line and give it that line's (empty) comment. No line before
+    a field's definition may read like it (draccus's lookup is used as it ships, not replaced)."""
+    import ast
+    import inspect
+    import textwrap
+
+    from draccus.wrappers.docstring import _contains_attribute_definition
+
+    lines = inspect.getsource(config_class).splitlines()
+    body = ast.parse(textwrap.dedent("\n".join(lines))).body[0].body
+    definitions = {n.target.id: n.lineno - 1 for n in body if isinstance(n, ast.AnnAssign) and isinstance(n.target, ast.Name)}
+    assert definitions
+    for name, line in definitions.items():
+        found = next(i for i, text in enumerate(lines) if _contains_attribute_definition(text) and text.split(":", 1)[0].strip() == name)
+        assert found == line, f"{config_class.__name__}.{name}: draccus reads line {found + 1} of the class ({lines[found].strip()!r}) as its definition"
 
 
 def test_lerobot_train_help_shows_our_text_for_our_flags():

@@ -46,7 +46,6 @@ def test_the_internals_we_rely_on_keep_their_signatures():
         draccus_errors._draccus_parse_known_args: [
             ("self", positional), ("args", positional), ("namespace", positional), ("is_parse_args", "KEYWORD_ONLY"),
         ],
-        draccus_errors._draccus_class_source: [("some_dataclass", positional)],
     }
     # lerobot_diffuser/async_server.py overrides these methods of LeRobot's policy server (our command only).
     from lerobot.async_inference.policy_server import PolicyServer
@@ -205,3 +204,57 @@ def test_the_dataset_layout_is_what_lerobot_writes_and_reads(tmp_path):
 
     dataset_layout.rewrite_episode_files(root, add)
     assert LeRobotDatasetMetadata("local/layout", root=root).episodes["returns/test"] == [0.5, 1.5]
+
+
+# What importing the package still replaces outside it, each for a reason no public LeRobot or draccus hook serves
+# (lerobot_diffuser/compat/__init__.py says which and why; each delegates to the original for what is not ours).
+REPLACED_ON_IMPORT = {
+    "sys.excepthook",  # an uncaught UserInputError in LeRobot's own commands: one line, exit 2
+    "draccus.parsers.decoding.decode_dataclass",  # our configs' __post_init__ messages, which draccus drops
+    "draccus.parsers.decoding.decode_choice_class",  # a missing or unknown --x.type of ours names the choices
+    "draccus.argparsing.ArgumentParser.parse_known_args",  # those messages as one error line, exit 2
+    "lerobot.datasets.factory.resolve_delta_timestamps",  # per-feature windows for our planners (LeRobot issue 2794)
+    "lerobot.datasets.resolve_delta_timestamps",  # the same function under LeRobot's re-export
+    "lerobot.datasets.dataset_reader.DatasetReader.__init__",  # one-column queries for our planners' datasets
+}
+ATTRIBUTES_CHANGED = textwrap.dedent("""
+    import inspect, sys, types
+    import draccus.argparsing, draccus.parsers.decoding, draccus.wrappers.docstring
+    import lerobot.async_inference.policy_server, lerobot.datasets.dataset_reader, lerobot.datasets.factory
+    import lerobot.scripts.lerobot_eval, lerobot.scripts.lerobot_record, lerobot.scripts.lerobot_rollout
+    import lerobot.scripts.lerobot_train
+
+    def snapshot():
+        seen = {}
+        for name, module in list(sys.modules.items()):
+            if module is None or name.startswith(("lerobot_diffuser", "lerobot_policy_diffuser", "__main__", "__mp_main__")):
+                continue
+            for attr, value in list(getattr(module, "__dict__", {}).items()):
+                seen[(name, attr)] = value
+                if inspect.isclass(value) and value.__module__ == name:
+                    for class_attr, class_value in list(vars(value).items()):
+                        seen[(name, f"{attr}.{class_attr}")] = class_value
+        return seen
+
+    before = snapshot()
+    import lerobot_diffuser
+    after = snapshot()
+    modules = {name for name, _ in before}
+    for key, value in before.items():
+        if key in after and after[key] is not value:
+            print("changed", ".".join(key))
+    for key, value in after.items():  # a new submodule of a package is the import system's, not ours
+        if key not in before and key[0] in modules and not isinstance(value, types.ModuleType) and key[1] != "__warningregistry__":
+            print("added", ".".join(key))
+""")
+
+
+def test_importing_the_package_changes_only_the_listed_attributes_outside_it():
+    """In a fresh interpreter that has imported LeRobot's commands and draccus: every module attribute and
+    class attribute (outside this package) that `import lerobot_diffuser` rebinds or adds."""
+    result = subprocess.run([sys.executable, "-c", ATTRIBUTES_CHANGED], capture_output=True, text=True, timeout=300,
+                            env={**os.environ, "HF_HUB_OFFLINE": "1"})
+    assert result.returncode == 0, result.stderr[-3000:]
+    lines = [line.split(" ", 1) for line in result.stdout.splitlines() if line.startswith(("changed ", "added "))]
+    assert not [name for kind, name in lines if kind == "added"], result.stdout
+    assert {name for kind, name in lines if kind == "changed"} == REPLACED_ON_IMPORT, result.stdout

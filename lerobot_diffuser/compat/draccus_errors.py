@@ -35,19 +35,17 @@ So the fix sits where the message is dropped, scoped to what is ours:
   from the excepthook: a normal interpreter exit, so `atexit` handlers (a logger's flush, a robot's
   disconnect) run. Any other exception keeps Python's traceback.
 
-`--help` takes a field's text from the comment above it (or inline, or a string below it). draccus
-finds a field by matching source lines against `name: type = default`, class docstring included,
-so a docstring entry such as "condition_dropout: probability of dropping the ..." was taken for the
-field and its (empty) comment shown; for our classes the docstring is blanked before that search.
+`--help` takes a field's text from the comment above it (or inline, or a string below it): draccus
+finds the field at the first line of the class's source that reads `name: type = default`, docstrings
+and methods included. So no docstring line of ours starts with a field's name and a colon
+(tests/test_cli_errors.py checks every dataclass of the package), and draccus's lookup is left as it is.
 """
 
-import ast
 import dataclasses
 import functools
 import json
 import logging
 import sys
-import textwrap
 import typing
 from pathlib import Path
 
@@ -55,7 +53,6 @@ from draccus import argparsing
 from draccus.choice_types import CHOICE_TYPE_KEY
 from draccus.parsers import decoding
 from draccus.utils import DecodingError, ParsingError, is_choice_type
-from draccus.wrappers import docstring
 
 from lerobot_diffuser.errors import UserInputError
 
@@ -312,22 +309,6 @@ def _parse_known_args(self, args=None, namespace=None, *, is_parse_args=False):
 
 
 @functools.lru_cache(maxsize=256)
-def _class_source(cls) -> list[str] | None:
-    lines = _draccus_class_source(cls)
-    if lines is None or not is_ours(cls):
-        return lines
-    try:
-        body = ast.parse(textwrap.dedent("\n".join(lines))).body[0].body
-    except (SyntaxError, IndexError, AttributeError):
-        return lines
-    first = body[0]
-    if not (isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(first.value.value, str)):
-        return lines
-    # Keep the lines that open and close the docstring: draccus stops its upward search for a comment there.
-    start, end = first.lineno - 1, first.end_lineno - 1
-    return [("" if start < i < end else line) for i, line in enumerate(lines)]
-
-
 class _TorchcodecFallback(logging.Filter):
     """LeRobot picks a video decoder each time it builds a dataset config or a dataset, and where
     torchcodec is installed but FFmpeg's shared libraries are not, it logs torchcodec's whole loading
@@ -387,7 +368,6 @@ def quiet_logs() -> None:
 _draccus_decode_dataclass = decoding.decode_dataclass
 _draccus_decode_choice_class = decoding.decode_choice_class
 _draccus_parse_known_args = argparsing.ArgumentParser.parse_known_args
-_draccus_class_source = docstring._get_class_source
 _previous_excepthook = sys.excepthook
 
 
@@ -404,14 +384,12 @@ def _excepthook(exc_type, exc, tb) -> None:
 
 def install() -> None:
     """Idempotent; run on import of `lerobot_diffuser` (through `compat.install`)."""
-    if getattr(decoding, "_lerobot_diffuser_cli", False):
+    if decoding.decode_dataclass is _decode_dataclass:  # installed already (marked here, not on draccus)
         return
-    decoding._lerobot_diffuser_cli = True
     sys.excepthook = _excepthook
     decoding.decode_dataclass = _decode_dataclass
     decoding.decode_choice_class = _decode_choice_class
     decoding.get_decoding_fn.cache_clear()  # it caches partials of the functions replaced above
     argparsing.ArgumentParser.parse_known_args = _parse_known_args
-    docstring._get_class_source = _class_source
     if command_line_uses_ours(sys.argv[1:]):
         quiet_logs()
