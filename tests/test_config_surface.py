@@ -15,7 +15,7 @@ from lerobot_diffuser.policies.diffuser.configuration_diffuser import DiffuserCo
 CONFIGS = {"diffuser": DiffuserConfig, "decision_diffuser": DecisionDiffuserConfig}
 # Lines of `lerobot-train --policy.type=X --help` (80 columns) in this package's sections: the policy
 # config and its `--policy.feasibility.*`. The rest of the help (about 480 lines) is LeRobot's own.
-MAX_OUR_HELP_LINES = {"diffuser": 306, "decision_diffuser": 331}
+MAX_OUR_HELP_LINES = {"diffuser": 310, "decision_diffuser": 335}  # at most 350 each
 OUR_SECTIONS = ("DiffuserConfig ['policy']:", "DecisionDiffuserConfig ['policy']:", "FeasibilityConfig ['policy.feasibility']:")
 # Inherited from LeRobot's DiffusionConfig, read by nothing our planners run, with a value to try.
 REFUSED = {"compile_model": True, "compile_mode": "max-autotune"}

@@ -46,6 +46,11 @@ EPISODE_NO_CONTACT_FEATURE = "observation.episode_no_contact"
 # Every frame label the labeller writes under observation.*: conditions, never observations.
 RETURN_CONDITION_KEYS = (RETURN_TO_GO_KEY, EPISODE_RETURN_FEATURE, EPISODE_SUCCESS_FEATURE, EPISODE_NO_CONTACT_FEATURE)
 LABELLED_REWARD_KEY = "next.labelled_reward"
+# 1.0 at a frame whose action was recorded, 0.0 at a frame of an episode recorded without actions
+# (`lerobot-diffuser-label-returns --action_free_episodes`): the planners' action losses skip the latter,
+# their state planner learns from every frame. Under observation.* only because LeRobot's processor
+# keeps those keys; never an observation (PlannerConfig.action_validity_key).
+ACTION_VALIDITY_FEATURE = "observation.has_action"
 # Column added to meta/episodes: the undiscounted return of the episode, in reward units.
 EPISODE_RETURN_KEY = "returns/episode_return"
 RETURNS_METADATA_PATH = "meta/returns.json"

@@ -28,7 +28,7 @@ import pyarrow.compute as pc
 from lerobot.datasets import LeRobotDataset, modify_features
 from lerobot.datasets.compute_stats import aggregate_stats, compute_episode_stats
 from lerobot.datasets.io_utils import load_stats, write_stats
-from lerobot.utils.constants import HF_LEROBOT_HOME, SUCCESS
+from lerobot.utils.constants import ACTION, HF_LEROBOT_HOME, SUCCESS
 from lerobot.utils.io_utils import write_json
 from lerobot.utils.utils import init_logging
 from tqdm import tqdm
@@ -39,6 +39,7 @@ from lerobot_diffuser.data.check import check_dataset_files
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.provenance import collection_provenance
 from lerobot_diffuser.returns import (
+    ACTION_VALIDITY_FEATURE,
     EPISODE_NO_CONTACT_FEATURE,
     EPISODE_RETURN_FEATURE,
     EPISODE_SUCCESS_FEATURE,
@@ -66,6 +67,8 @@ NEW_FEATURES = {
     EPISODE_SUCCESS_FEATURE: SCALAR_FEATURE,
     EPISODE_NO_CONTACT_FEATURE: SCALAR_FEATURE,
 }
+# What the labeller may also write: which frames' actions were recorded (--action_free_episodes).
+WRITTEN_FEATURES = {**NEW_FEATURES, ACTION_VALIDITY_FEATURE: SCALAR_FEATURE}
 _MAX_LISTED = 20
 
 
@@ -93,6 +96,10 @@ class LabelReturnsConfig:
     private: bool = False
     # License written to the dataset card (a Hub license identifier).
     license: str | None = "apache-2.0"
+    # Episodes recorded without actions (their action column holds placeholders): the output marks their
+    # frames 0.0 in observation.has_action (the others 1.0), which the planners' action losses skip, and
+    # takes the action stats from the other episodes. None = every episode's actions were recorded.
+    action_free_episodes: list[int] | None = None
 
     def __post_init__(self):
         _validate_scalars(self)  # its own sentence for the discount, then the generic check for the rest
@@ -195,6 +202,10 @@ def label_returns(cfg: LabelReturnsConfig, progress: bool = True) -> LabelResult
     outcomes = _episode_outcomes(table, episodes, outcome_success, successful, collision_key)
     new_columns.update(outcomes)
     metadata["episode_outcome_features"] = {key: OUTCOME_MEANINGS[key] for key in outcomes}
+    if cfg.action_free_episodes is not None:
+        action_free = sorted(set(cfg.action_free_episodes))
+        new_columns[ACTION_VALIDITY_FEATURE] = (~np.isin(table["episode_index"], action_free)).astype(np.float32)
+        metadata["action_validity"] = {"feature": ACTION_VALIDITY_FEATURE, "action_free_episodes": action_free}
 
     _write_output(source, output_root, output_repo_id, new_columns, episodes, metadata, cfg, progress)
     if cfg.push_to_hub:
@@ -219,6 +230,7 @@ def _read_label_inputs(cfg: LabelReturnsConfig, source: LeRobotDataset):
     check_frame_columns(spec, frame_columns, features)
     episodes_meta = source.meta.episodes
     episode_indices = {int(i) for i in episodes_meta["episode_index"]}
+    _check_action_free_episodes(cfg, features, episode_indices)
     success_source = resolve_success_source(
         spec, frame_columns, set(episodes_meta.column_names), episode_indices
     )
@@ -244,6 +256,28 @@ def _read_label_inputs(cfg: LabelReturnsConfig, source: LeRobotDataset):
         )
     successful = _successful_episodes(spec, success_source, episodes_meta)
     return success_source, table, successful, (outcome_success, collision_key)
+
+
+def _check_action_free_episodes(cfg: LabelReturnsConfig, features: dict, episode_indices: set[int]) -> None:
+    if cfg.action_free_episodes is None:
+        return
+    flag = f"--action_free_episodes={list(cfg.action_free_episodes)}"
+    if ACTION_VALIDITY_FEATURE in features:
+        raise ReturnLabellingError(
+            f"{flag}: the source dataset already has '{ACTION_VALIDITY_FEATURE}', which says which frames have "
+            f"actions; leave {flag.split('=')[0]} out to keep it."
+        )
+    unknown = sorted(set(cfg.action_free_episodes) - episode_indices)
+    if unknown:
+        raise ReturnLabellingError(
+            f"{flag}: the dataset has no episode {unknown} (its episodes are 0 to {max(episode_indices)}); "
+            "pass indices of its own episodes."
+        )
+    if set(cfg.action_free_episodes) >= episode_indices:
+        raise ReturnLabellingError(
+            f"{flag} names every episode: the planners' actions (and the action stats) need at least one "
+            "episode with recorded actions."
+        )
 
 
 def _validate_scalars(cfg: LabelReturnsConfig) -> None:
@@ -423,11 +457,13 @@ def _write_output(source, output_root, output_repo_id, new_columns, episodes, me
     try:
         modify_features(
             source,
-            add_features={key: (values, dict(NEW_FEATURES[key])) for key, values in new_columns.items()},
+            add_features={key: (values, dict(WRITTEN_FEATURES[key])) for key, values in new_columns.items()},
             output_dir=output_root,
             repo_id=output_repo_id,
         )
         _write_new_stats(output_root, new_columns, episodes, metadata["episode_returns"], progress)
+        if "action_validity" in metadata:
+            _write_recorded_action_stats(output_root, source.meta.features[ACTION], metadata["action_validity"])
         write_json(metadata, output_root / RETURNS_METADATA_PATH)
         write_card(output_root, output_repo_id, metadata, cfg.license, command_line(cfg))
     except BaseException:
@@ -445,7 +481,7 @@ def _write_new_stats(root, new_columns, episodes, episode_returns, progress) -> 
     per_episode = {}
     for episode_index, rows in tqdm(episodes, desc="Computing stats", disable=not progress):
         episode_data = {key: values[rows] for key, values in new_columns.items()}
-        per_episode[episode_index] = compute_episode_stats(episode_data, NEW_FEATURES)
+        per_episode[episode_index] = compute_episode_stats(episode_data, WRITTEN_FEATURES)
     stats = load_stats(root) or {}
     stats.update(aggregate_stats(list(per_episode.values())))
     write_stats(stats, root)
@@ -462,6 +498,22 @@ def _write_new_stats(root, new_columns, episodes, episode_returns, progress) -> 
     dataset_layout.rewrite_episode_files(root, add_columns)
 
 
+def _write_recorded_action_stats(root: Path, action_feature: dict, validity: dict) -> None:
+    """meta/stats.json's action stats from the episodes with recorded actions only (LeRobot's normaliser
+    reads them; an action-free episode's placeholders must not widen them). The per-episode stats in
+    meta/episodes stay each episode's own."""
+    table = dataset_layout.read_frame_columns(root, ["episode_index", ACTION])
+    episode_of_row = table["episode_index"].to_numpy()
+    actions = np.asarray(table[ACTION].to_pylist(), dtype=np.float64)
+    per_episode = [
+        compute_episode_stats({ACTION: actions[episode_of_row == ep]}, {ACTION: action_feature})
+        for ep in np.unique(episode_of_row) if int(ep) not in set(validity["action_free_episodes"])
+    ]
+    stats = load_stats(root)
+    stats[ACTION] = aggregate_stats(per_episode)[ACTION]
+    write_stats(stats, root)
+
+
 def command_line(cfg: LabelReturnsConfig) -> str:
     """The command that reproduces this labelling (recorded in the dataset card)."""
     args = [f"--repo_id={cfg.repo_id}"]
@@ -471,6 +523,8 @@ def command_line(cfg: LabelReturnsConfig) -> str:
         if value is not None:
             args.append(f"--reward.{name}={value}".replace(" ", ""))
     args.append(f"--discount={cfg.discount}")
+    if cfg.action_free_episodes is not None:
+        args.append(f"--action_free_episodes={list(cfg.action_free_episodes)}".replace(" ", ""))
     return "lerobot-diffuser-label-returns " + " ".join(shlex.quote(arg) for arg in args)
 
 

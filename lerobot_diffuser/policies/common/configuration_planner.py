@@ -14,7 +14,7 @@ from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_PREFIX, OBS_STATE
 
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
 from lerobot_diffuser.config_checks import check_finite
-from lerobot_diffuser.returns import RETURN_CONDITION_KEYS
+from lerobot_diffuser.returns import ACTION_VALIDITY_FEATURE, RETURN_CONDITION_KEYS
 
 RETURN_LABEL_COMMAND = "lerobot-diffuser-label-returns"
 
@@ -110,6 +110,8 @@ class PlannerConfig(DiffusionConfig):
 
     # No loss on the copies LeRobot pads past an episode's end (they teach plans to stop short).
     do_mask_loss_for_padding: bool = True
+    # Column 1.0 where a frame's action was recorded (no action loss elsewhere); None = observation.has_action if any.
+    action_validity_key: str | None = None
 
     # Decay per optimiser step of the weight average that plans (papers: 0.995); 0 or None = off.
     ema_decay: float | None = 0.995
@@ -129,6 +131,11 @@ class PlannerConfig(DiffusionConfig):
                 "or fewer --policy.down_dims."
             )
         super().__post_init__()
+        if self.action_validity_key is not None and not self.action_validity_key.startswith(OBS_PREFIX):
+            raise ValueError(
+                f"--policy.action_validity_key={self.action_validity_key} must name an `{OBS_PREFIX}*` column "
+                f"(LeRobot's processor passes only those to the policy), e.g. {ACTION_VALIDITY_FEATURE}."
+            )
         if self.compile_model:
             # Inherited from DiffusionConfig, where it torch.compiles the U-Net; accepting it here and
             # training uncompiled would be a run that succeeds on something else than was asked.
@@ -226,6 +233,14 @@ class PlannerConfig(DiffusionConfig):
         # used or not: an unused one left in input_features would be asked of the environment.
         for key in RETURN_CONDITION_KEYS:
             self.take_condition_feature(key)
+        # Which frames' actions were recorded: a label like those, never an observation.
+        if not self.take_condition_feature(self.action_validity_key or ACTION_VALIDITY_FEATURE) and self.action_validity_key:
+            raise ValueError(
+                f"--policy.action_validity_key={self.action_validity_key}: the dataset has no such column (its "
+                f"features: {sorted(self.input_features)}). Mark the episodes recorded without actions with "
+                f"`{RETURN_LABEL_COMMAND} --action_free_episodes=[...]` (it writes {ACTION_VALIDITY_FEATURE}), "
+                "or leave --policy.action_validity_key out if every frame's action was recorded."
+            )
         # Diffusion Policy requires a camera or an environment state; planners also run state-only
         # (the papers' own setting), so only `observation.state` and `action` are required here.
         if self.robot_state_feature is None:
@@ -282,6 +297,12 @@ class PlannerConfig(DiffusionConfig):
             self.condition_features = {**(self.condition_features or {}), key: self.input_features.pop(key)}
         return bool(self.condition_features) and key in self.condition_features
 
+    @property
+    def action_validity_feature(self) -> str | None:
+        """The dataset column that says which frames' actions were recorded, where it has one."""
+        key = self.action_validity_key or ACTION_VALIDITY_FEATURE
+        return key if self.condition_features and key in self.condition_features else None
+
     def check_value_feature(self, required: bool) -> bool:
         """Whether the dataset has `value_key` (taken as a condition); a value head `required`
         (`--policy.train_value=true`) without it is refused with the fix."""
@@ -321,7 +342,7 @@ class PlannerConfig(DiffusionConfig):
         reads no future frame), and every other observation (return labels, a goal) its current
         frame, which is all the losses read of it.
         """
-        if key == ACTION:
+        if key in (ACTION, self.action_validity_key or ACTION_VALIDITY_FEATURE):  # whether each action was recorded
             return self.action_delta_indices
         if not key.startswith(OBS_PREFIX):
             return None

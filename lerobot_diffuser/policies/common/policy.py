@@ -61,6 +61,16 @@ def padded_states(batch: dict[str, Tensor], config: PlannerConfig) -> Tensor | N
     return torch.stack(masks).any(dim=0) if masks else None
 
 
+def recorded_actions(batch: dict[str, Tensor], config: PlannerConfig, steps: int) -> Tensor | None:
+    """(B, steps) bool: whether each of the window's first `steps` actions was recorded (the dataset's
+    action-validity column, `PlannerConfig.action_validity_feature`); None where every action was."""
+    key = config.action_validity_feature
+    if key is None or key not in batch:
+        return None
+    value = batch[key].reshape(batch[key].shape[0], -1)  # (B, H) from (B, H, 1); (B, 1) if loaded unwindowed
+    return (value > 0.5).expand(-1, steps) if value.shape[1] == 1 else value[:, :steps] > 0.5
+
+
 def current_value(batch: dict[str, Tensor], key: str, n_obs_steps: int) -> Tensor:
     """A per-frame scalar label (e.g. returns-to-go) at the current step, as (B,): `lerobot-train`
     loads it unwindowed, (B,) or (B, 1) (see `PlannerConfig.delta_indices_for`); a batch windowed

@@ -23,6 +23,7 @@ from lerobot_diffuser.policies.common.policy import (
     current_value,
     padded_states,
     planned_states,
+    recorded_actions,
     split_state_blocks,
 )
 from lerobot_diffuser.policies.common.sampler import (
@@ -123,6 +124,8 @@ class DecisionDiffuserModel(nn.Module):
             valid = (~batch["action_is_pad"][:, :n_pairs]).float()
         if pad is not None:  # a pair whose later state is a padded copy is not a transition
             valid = valid * (~pad[:, 1:]).float()
+        if (recorded := recorded_actions(batch, config, n_pairs)) is not None:  # no action, nothing to learn from
+            valid = valid * recorded.float()
         inverse_dynamics_loss = (action_error * valid).sum() / valid.sum().clamp_min(1)
         loss = diffusion_loss + config.inverse_dynamics_weight * inverse_dynamics_loss
         info = {"diffusion_loss": diffusion_loss.item(), "inverse_dynamics_loss": inverse_dynamics_loss.item()}

@@ -15,6 +15,7 @@ from lerobot_diffuser.policies.common.policy import (
     current_value,
     padded_states,
     planned_states,
+    recorded_actions,
 )
 from lerobot_diffuser.policies.common.sampler import (
     make_noise_scheduler,
@@ -70,6 +71,13 @@ class DiffuserModel(nn.Module):
         mask, values = self._inpainting(states[:, 0], goal)
 
         noisy, noise, timesteps = noised_for_training(self.noise_scheduler, trajectory, mask, values)
+        recorded = recorded_actions(batch, self.config, trajectory.shape[1])
+        if recorded is not None:
+            # A frame without a recorded action holds a placeholder there: the network sees pure noise in its
+            # action channels instead (as at the first reverse step), and they carry no loss (below).
+            action_channels = noisy[..., : self.action_dim]
+            noisy = torch.cat([torch.where(recorded[..., None], action_channels, noise[..., : self.action_dim]),
+                               noisy[..., self.action_dim :]], dim=-1)
         prediction = self.unet(noisy, timesteps, global_cond=global_cond)
         target = trajectory if self.config.prediction_type == "sample" else noise
 
@@ -84,6 +92,9 @@ class DiffuserModel(nn.Module):
             if state_pad is not None:
                 pad[..., self.action_dim :] = state_pad[:, n_obs - 1 :, None]
             weights = weights * (~pad)
+        if recorded is not None:  # frames without a recorded action: their states train, their actions do not
+            weights = weights.clone()
+            weights[..., : self.action_dim] *= recorded[..., None].to(weights.dtype)
         diffusion_loss = (F.mse_loss(prediction, target, reduction="none") * weights).sum() / (weights > 0).sum().clamp_min(1)
         info = {"diffusion_loss": diffusion_loss.item()}
         loss = diffusion_loss
