@@ -20,6 +20,7 @@ from draccus.utils import is_choice_type
 from lerobot_diffuser.data.check import DatasetDamagedError, check_dataset_files
 from lerobot_diffuser.data.collect import CollectConfig
 from lerobot_diffuser.data.experts import ExpertConfig
+from lerobot_diffuser.data.synthesize import SynthesizeConfig
 from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
 from lerobot_diffuser.evaluation.config import EvalConfig, ExpertBaselineConfig, FailureRulesConfig, MPCConfig
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
@@ -143,6 +144,25 @@ def test_collect_bad_flag(tmp_path, flag, sentence):
     assert not (tmp_path / "ds").exists()
 
 
+def test_synthesize_without_a_checkpoint_names_the_folder_it_needs(tmp_path):
+    # The installed script, in a process of its own (its one-line exit is the point).
+    result, lines = run_command("lerobot-diffuser-synthesize", f"--policy_path={tmp_path / 'nothing'}", "--repo_id=local/x",
+                                f"--root={tmp_path / 'x'}", home=tmp_path, process=True)
+    assert_one_line_error(result, lines, f"--policy_path={tmp_path / 'nothing'}: expected a checkpoint folder holding "
+                          "config.json (e.g. outputs/train/NAME/checkpoints/last/pretrained_model).")
+    assert not (tmp_path / "x").exists()
+
+
+@pytest.mark.parametrize("flag, sentence", [
+    ("--episodes=0", "--episodes=0: expected a positive number."),
+    ("--episode_length=abc", "--episode_length: 'abc' is not an integer; pass one, e.g. --episode_length=40 (the default)."),
+])
+def test_synthesize_bad_flag(tmp_path, flag, sentence):
+    result, lines = run_command("lerobot-diffuser-synthesize", "--policy_path=x", "--repo_id=local/x", f"--root={tmp_path / 'x'}",
+                                flag, home=tmp_path)
+    assert_one_line_error(result, lines, sentence)
+
+
 def test_policy_server_bad_flag(tmp_path):
     # LeRobot's server module writes a logs/ folder into the working directory.
     result, lines = run_command("lerobot-diffuser-policy-server", "--port=abc", home=tmp_path, cwd=tmp_path)
@@ -253,6 +273,7 @@ def test_logs_say_each_thing_once(tmp_path):
 OUR_CONFIGS = [
     DiffuserConfig, DecisionDiffuserConfig, FeasibilityConfig, RobosuiteEnvConfig, CollectConfig, ExpertConfig,
     LabelReturnsConfig, DatasetReward, SparseSuccessReward, CompositeReward, RobosuitePandaConfig, RobosuiteExpertConfig,
+    SynthesizeConfig,
 ]
 
 
@@ -262,7 +283,10 @@ def _own_fields(config_class) -> list[str]:
     names = []
     for f in dataclasses.fields(config_class):
         owner = next(k for k in config_class.__mro__ if f.name in vars(k).get("__annotations__", {}))
-        nested = isinstance(types[f.name], type) and (dataclasses.is_dataclass(types[f.name]) or is_choice_type(types[f.name]))
+        hint = types[f.name]
+        if type(None) in typing.get_args(hint):  # an optional nested config, e.g. `FeasibilityConfig | None`
+            hint = next(arg for arg in typing.get_args(hint) if arg is not type(None))
+        nested = isinstance(hint, type) and (dataclasses.is_dataclass(hint) or is_choice_type(hint))
         if owner.__module__.startswith("lerobot_diffuser") and not nested:
             names.append(f.name)
     return names

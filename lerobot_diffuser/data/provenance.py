@@ -4,7 +4,8 @@
 `meta/collection_episodes.jsonl` (one record per episode, with its env seed). A labelled copy
 (`lerobot-diffuser-label-returns`) carries that provenance in `meta/returns.json` under `source`
 (`collection_provenance` of its source), so the seeds of a planner trained on the copy are known
-even when the raw collection has moved or been deleted. The evaluation refuses a panel that
+even when the raw collection has moved or been deleted; a synthetic dataset (`lerobot-diffuser-synthesize`)
+records the seeds of the dataset its start states came from in `meta/synthesis.json`. The evaluation refuses a panel that
 shares seeds with them (`evaluation/panel.py`).
 """
 
@@ -17,6 +18,7 @@ from lerobot_diffuser.returns import RETURNS_METADATA_PATH as RETURNS_FILE
 
 COLLECTION_FILE = "meta/collection.json"
 EPISODES_FILE = "meta/collection_episodes.jsonl"
+SYNTHESIS_FILE = "meta/synthesis.json"  # lerobot-diffuser-synthesize's provenance (data/synthesize.py)
 
 
 def _read_json(path: Path) -> dict | None:
@@ -61,6 +63,12 @@ def training_seeds(dataset_root: str | Path) -> tuple[set[int] | None, str]:
     own = collection_provenance(root)
     if own is not None:
         return set(own["episode_seeds"]), f"{COLLECTION_FILE} of {root}"
+    synthesis = _read_json(root / SYNTHESIS_FILE)
+    if synthesis is not None:  # start states drawn from a dataset whose seeds it recorded
+        seeds = (synthesis.get("source") or {}).get("episode_seeds")
+        if seeds is not None:
+            return set(int(s) for s in seeds), f"the start-state dataset's seeds recorded in {root / SYNTHESIS_FILE}"
+        return None, f"{root / SYNTHESIS_FILE} records no seeds for its start-state dataset"
     returns = _read_json(root / RETURNS_FILE)
     if returns is None:
         return None, f"{root} has neither {COLLECTION_FILE} nor {RETURNS_FILE}"
