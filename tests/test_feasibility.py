@@ -152,3 +152,10 @@ def test_a_new_filter_is_one_registered_class(monkeypatch):
 
     built = build_filters(FeasibilityConfig(action_bounds=True), np.zeros(2), np.ones(2))
     assert [f.name for f in built] == ["action_bounds", "gripper_closed"]
+
+
+def test_action_bounds_given_without_the_filter_are_refused():
+    """Bounds that would not be applied: the run would check less than it was asked to."""
+    with pytest.raises(ValueError, match=r"apply only with --policy.feasibility.action_bounds=true"):
+        FeasibilityConfig(action_low=[-1.0, -1.0], action_high=[1.0, 1.0])
+    FeasibilityConfig(action_bounds=True, action_low=[-1.0, -1.0], action_high=[1.0, 1.0])

@@ -76,6 +76,12 @@ class FeasibilityConfig:
                 "--policy.feasibility.fallback=hold needs --policy.feasibility.hold_action=[...] (the action that "
                 "holds position for your controller, e.g. zeros for a delta controller)."
             )
+        if not self.action_bounds and (self.action_low is not None or self.action_high is not None):
+            # Bounds given and not applied would be a run that checks less than was asked.
+            raise ValueError(
+                "--policy.feasibility.action_low / action_high apply only with --policy.feasibility.action_bounds=true; "
+                "pass it, or leave the bounds out."
+            )
         if (self.workspace_low is None) != (self.workspace_high is None):
             raise ValueError("Set both --policy.feasibility.workspace_low and workspace_high, or neither.")
         if self.collision and self.collision_mjcf and not (self.collision_moving_body and self.collision_obstacle_bodies and self.collision_eef_site):
