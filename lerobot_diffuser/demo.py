@@ -55,7 +55,8 @@ def run(command: list[str], log: Path, env: dict[str, str] | None = None) -> Non
 # One size for all three learned policies, so that the rows compare methods at one budget.
 STATE_SIZE = ["--policy.down_dims=[32,64]", "--policy.horizon=16", "--batch_size=32",
               # LeRobot's Diffusion Policy preset at 10x its learning rate and a fifth of its warm-up: the
-              # demo's budget is 1500 steps, not LeRobot's 100k (experiments/2026-12-22-demo-budget).
+              # demo's budget is 3000 steps, not LeRobot's 100k (experiments/2026-12-22-demo-budget and
+              # experiments/2026-12-24-demo-budget-faster-machine).
               "--policy.optimizer_lr=1e-3", "--policy.scheduler_warmup_steps=100"]
 CAMERA_SIZE = ["--policy.down_dims=[32,64]", "--policy.horizon=8", "--policy.n_action_steps=4",
                "--policy.spatial_softmax_num_keypoints=16"]
@@ -68,7 +69,7 @@ DIFFUSION = ["--policy.noise_scheduler_type=DDIM", "--policy.num_inference_steps
 MODES = {
     # name: (env flags, collect flags, size flags, Diffusion Policy flags, defaults of --episodes --steps --seeds)
     "state": (["--env.obs_type=state"], ["--hold_steps=4"], STATE_SIZE,
-              ["--policy.n_action_steps=8", "--policy.drop_n_last_frames=7", "--policy.crop_shape=null"], (100, 1500, 10)),
+              ["--policy.n_action_steps=8", "--policy.drop_n_last_frames=7", "--policy.crop_shape=null"], (100, 3000, 10)),
     "cameras": ([], [], CAMERA_SIZE, ["--policy.drop_n_last_frames=3"], (16, 150, 3)),
 }
 
@@ -79,7 +80,7 @@ def main() -> None:
                         help="the camera pipeline at a size that only checks it (make demo-cameras)")
     parser.add_argument("--output_dir", default=None, help="default outputs/demo, or outputs/demo_cameras")
     parser.add_argument("--episodes", type=int, default=None, help="demonstrations (state: 100, cameras: 16)")
-    parser.add_argument("--steps", type=int, default=None, help="training steps per policy (state: 1500, cameras: 150)")
+    parser.add_argument("--steps", type=int, default=None, help="training steps per policy (state: 3000, cameras: 150)")
     parser.add_argument("--seeds", type=int, default=None, help="seeds of the panel evaluated (state: 10, cameras: 3)")
     parser.add_argument("--episode_length", type=int, default=None,
                         help="steps an evaluated episode may take (state: the task's 200, cameras: 80)")

@@ -1,6 +1,6 @@
 """`make demo` as a newcomer runs it, at a size that checks every step's command line (not the scores).
 
-About 3.5 minutes on 2 cores: three `lerobot-train` runs at LeRobot's default data-loader workers, each
+About 1.5 minutes on 2 cores: three `lerobot-train` runs at LeRobot's default data-loader workers, each
 paying LeRobot's import and its workers' start. `make demo-cameras` (the same steps with the camera
 flags) is not run here: its policies' camera paths are trained and evaluated by test_train_eval_cli."""
 
