@@ -20,6 +20,7 @@ from draccus.utils import is_choice_type
 from lerobot_diffuser.data.check import DatasetDamagedError, check_dataset_files
 from lerobot_diffuser.data.collect import CollectConfig
 from lerobot_diffuser.data.experts import ExpertConfig
+from lerobot_diffuser.data.metaworld_collect import MetaworldCollectConfig
 from lerobot_diffuser.data.synthesize import SynthesizeConfig
 from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
 from lerobot_diffuser.evaluation.config import EvalConfig, ExpertBaselineConfig, FailureRulesConfig, MPCConfig
@@ -163,6 +164,14 @@ def test_synthesize_bad_flag(tmp_path, flag, sentence):
     assert_one_line_error(result, lines, sentence)
 
 
+def test_collect_metaworld_bad_flag(tmp_path):
+    # The installed script, in a process of its own (its one-line exit is the point).
+    result, lines = run_command("lerobot-diffuser-collect-metaworld", "--task=reach-v3", "--repo_id=local/x",
+                                f"--root={tmp_path / 'x'}", "--action_noise=-1", home=tmp_path, process=True)
+    assert_one_line_error(result, lines, "--action_noise=-1.0: expected a standard deviation >= 0.")
+    assert not (tmp_path / "x").exists()
+
+
 def test_policy_server_bad_flag(tmp_path):
     # LeRobot's server module writes a logs/ folder into the working directory.
     result, lines = run_command("lerobot-diffuser-policy-server", "--port=abc", home=tmp_path, cwd=tmp_path)
@@ -273,7 +282,7 @@ def test_logs_say_each_thing_once(tmp_path):
 OUR_CONFIGS = [
     DiffuserConfig, DecisionDiffuserConfig, FeasibilityConfig, RobosuiteEnvConfig, CollectConfig, ExpertConfig,
     LabelReturnsConfig, DatasetReward, SparseSuccessReward, CompositeReward, RobosuitePandaConfig, RobosuiteExpertConfig,
-    SynthesizeConfig,
+    SynthesizeConfig, MetaworldCollectConfig,
 ]
 
 

@@ -10,6 +10,8 @@
   (Diffusion Policy, ACT, ...) plans at this step, and its number of denoising steps, which
   Diffusion Policy copies from its config at construction. Our planners answer both through
   public methods (`PlannerPolicy.will_plan`; their config).
+- `MetaworldEnv._env` (envs/metaworld.py): the Meta-World env LeRobot wraps, whose full 39-d observation
+  Meta-World's scripted expert reads (LeRobot's env returns only the camera and the 4-d `agent_pos`).
 """
 
 from __future__ import annotations
@@ -43,3 +45,8 @@ def set_num_inference_steps(policy, steps: int) -> None:
     model = getattr(policy, "diffusion", None)
     if model is not None and hasattr(model, "num_inference_steps"):
         model.num_inference_steps = steps
+
+
+def metaworld_full_observation(env):
+    """Meta-World's own observation (hand, gripper, object and goal positions) of LeRobot's MetaworldEnv."""
+    return env._env._get_obs()
