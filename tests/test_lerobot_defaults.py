@@ -23,6 +23,7 @@ CPU each here), so these tests pay it where it is the point.
 
 import json
 import os
+import re
 import subprocess
 from unittest import mock
 
@@ -72,7 +73,12 @@ def test_planners_train_at_lerobots_defaults_on_the_samples_of_one_process(polic
     recorded = json.loads((tmp_path / "defaults" / "checkpoints" / "last" / "pretrained_model" / "train_config.json").read_text())
     assert (recorded["num_workers"], recorded["batch_size"], recorded["dataloader_multiprocessing_context"]) == (4, 8, "spawn")
     assert recorded["policy"]["device"] == "cpu"  # what LeRobot picked on this machine, recorded
-    assert "DataLoader worker" not in defaults.stderr + one_process.stderr
+    # The crash this guards against: a spawned worker that could not unpickle the dataset "exited unexpectedly"
+    # before step 1. Once training has finished, LeRobot's process exit may still terminate workers of its
+    # loader (multiprocessing's atexit; torch then reports "killed by signal: Terminated"): a loaded CI run did.
+    output = defaults.stderr + one_process.stderr
+    assert "exited unexpectedly" not in output and "Can't get attribute" not in output and "pickle" not in output.lower()
+    assert re.findall(r"DataLoader worker \(pid \d+\) is killed by signal: (\w+)", output) in ([], ["Terminated"])
 
 
 def test_the_opt_in_fast_queries_survive_spawned_workers_for_lerobots_diffusion(pusht_state_dataset, tmp_path):
@@ -101,7 +107,10 @@ def test_a_planners_dataset_pickles_into_a_spawned_worker(pusht_image_dataset):
         dataset, batch_size=8, shuffle=False, num_workers=workers,
         multiprocessing_context="spawn" if workers else None,
     )
-    spawned, main = next(iter(loader(1))), next(iter(loader(0)))
+    # Run the spawned loader to its end, so that its worker exits here: an iterator dropped after one batch is
+    # shut down whenever it is collected, and the worker it terminates then is reported by torch's SIGCHLD handler
+    # into whatever runs at that moment (once, a later in-process lerobot-train's stderr in this worker).
+    spawned, main = list(loader(1))[0], next(iter(loader(0)))
     for key, value in main.items():
         if isinstance(value, torch.Tensor):
             assert torch.equal(value, spawned[key]), key
