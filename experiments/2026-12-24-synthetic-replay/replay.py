@@ -77,7 +77,7 @@ def main() -> None:
         }
         print(name, rows[name], flush=True)
     Path(args.out).mkdir(parents=True, exist_ok=True)
-    (Path(args.out) / "replay.json").write_text(json.dumps(rows, indent=2))
+    (Path(args.out) / "replay.json").write_text(json.dumps(rows, indent=2))  # copied to docs/results/synthetic_replay.json
 
 
 if __name__ == "__main__":
