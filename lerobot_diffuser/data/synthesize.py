@@ -18,7 +18,6 @@ counts. The planners generate states, not images: a checkpoint that observes a c
 """
 
 import json
-import logging
 import shutil
 import sys
 from collections import Counter
@@ -144,8 +143,7 @@ def _episode(policy, preprocessor, postprocessor, start: dict[str, np.ndarray], 
     for _ in range(length):
         planned = policy.will_plan()
         observation = {key: torch.as_tensor(value)[None] for key, value in state.items()}
-        with torch.no_grad():
-            action = postprocessor(policy.select_action(preprocessor(observation)))
+        action = postprocessor(policy.select_action(preprocessor(observation)))  # select_action runs without grad
         record = policy.last_plan
         if planned and (reason := _rejection(record)) is not None:
             return None, reason
@@ -255,7 +253,6 @@ def main() -> None:
     cfg = draccus.parse(SynthesizeConfig)
     provenance = synthesize(cfg)
     counts = provenance["counts"]
-    logging.info("wrote %s to %s", cfg.repo_id, cfg.root)
     print(f"synthesized {counts['written']} of {counts['drawn']} episodes (rejected: {counts['rejected'] or 'none'}); "
           f"wrote {cfg.repo_id} to {cfg.root}")
 

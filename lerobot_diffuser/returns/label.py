@@ -505,10 +505,8 @@ def _write_recorded_action_stats(root: Path, action_feature: dict, validity: dic
     table = dataset_layout.read_frame_columns(root, ["episode_index", ACTION])
     episode_of_row = table["episode_index"].to_numpy()
     actions = np.asarray(table[ACTION].to_pylist(), dtype=np.float64)
-    per_episode = [
-        compute_episode_stats({ACTION: actions[episode_of_row == ep]}, {ACTION: action_feature})
-        for ep in np.unique(episode_of_row) if int(ep) not in set(validity["action_free_episodes"])
-    ]
+    recorded = np.setdiff1d(np.unique(episode_of_row), validity["action_free_episodes"])
+    per_episode = [compute_episode_stats({ACTION: actions[episode_of_row == ep]}, {ACTION: action_feature}) for ep in recorded]
     stats = load_stats(root)
     stats[ACTION] = aggregate_stats(per_episode)[ACTION]
     write_stats(stats, root)

@@ -234,7 +234,7 @@ class PlannerConfig(DiffusionConfig):
         for key in RETURN_CONDITION_KEYS:
             self.take_condition_feature(key)
         # Which frames' actions were recorded: a label like those, never an observation.
-        if not self.take_condition_feature(self.action_validity_key or ACTION_VALIDITY_FEATURE) and self.action_validity_key:
+        if not self.take_condition_feature(self.action_validity_column) and self.action_validity_key:
             raise ValueError(
                 f"--policy.action_validity_key={self.action_validity_key}: the dataset has no such column (its "
                 f"features: {sorted(self.input_features)}). Mark the episodes recorded without actions with "
@@ -298,9 +298,14 @@ class PlannerConfig(DiffusionConfig):
         return bool(self.condition_features) and key in self.condition_features
 
     @property
+    def action_validity_column(self) -> str:
+        """The column read for which frames' actions were recorded: `action_validity_key` or the labeller's."""
+        return self.action_validity_key or ACTION_VALIDITY_FEATURE
+
+    @property
     def action_validity_feature(self) -> str | None:
-        """The dataset column that says which frames' actions were recorded, where it has one."""
-        key = self.action_validity_key or ACTION_VALIDITY_FEATURE
+        """That column, where the dataset has it."""
+        key = self.action_validity_column
         return key if self.condition_features and key in self.condition_features else None
 
     def check_value_feature(self, required: bool) -> bool:
@@ -342,7 +347,7 @@ class PlannerConfig(DiffusionConfig):
         reads no future frame), and every other observation (return labels, a goal) its current
         frame, which is all the losses read of it.
         """
-        if key in (ACTION, self.action_validity_key or ACTION_VALIDITY_FEATURE):  # whether each action was recorded
+        if key in (ACTION, self.action_validity_column):  # whether each action was recorded
             return self.action_delta_indices
         if not key.startswith(OBS_PREFIX):
             return None
