@@ -34,6 +34,7 @@ OWN_COMMANDS = {
     "lerobot-diffuser-label-returns": "lerobot_diffuser.returns.label:main",
     "lerobot-diffuser-synthesize": "lerobot_diffuser.data.synthesize:main",
     "lerobot-diffuser-collect-metaworld": "lerobot_diffuser.data.metaworld_collect:main",
+    "lerobot-diffuser-metaworld": "lerobot_diffuser.evaluation.metaworld_benchmark:main",
 }
 # LeRobot's scripts that `run_cli` also calls in this process (their entry points in lerobot's
 # entry_points.txt). Each still starts its DataLoader workers (in LeRobot's default context, spawn) and its

@@ -22,8 +22,9 @@ from lerobot_diffuser.data.collect import CollectConfig
 from lerobot_diffuser.data.experts import ExpertConfig
 from lerobot_diffuser.data.metaworld_collect import MetaworldCollectConfig
 from lerobot_diffuser.data.synthesize import SynthesizeConfig
-from lerobot_diffuser.envs.configs import RobosuiteEnvConfig
+from lerobot_diffuser.envs.configs import MetaworldEvalConfig, RobosuiteEnvConfig
 from lerobot_diffuser.evaluation.config import EvalConfig, ExpertBaselineConfig, FailureRulesConfig, MPCConfig
+from lerobot_diffuser.evaluation.metaworld_benchmark import MetaworldBenchmarkConfig
 from lerobot_diffuser.feasibility.config import FeasibilityConfig
 from lerobot_diffuser.policies.common.configuration_planner import PlannerConfig
 from lerobot_diffuser.policies.decision_diffuser.configuration_decision_diffuser import DecisionDiffuserConfig
@@ -80,6 +81,16 @@ def tiny_dataset(tmp_path_factory) -> Path:
         dataset.save_episode()
     dataset.finalize()
     return root
+
+
+def test_a_crop_that_lerobot_would_replace_after_a_resize_is_refused(tmp_path):
+    # DiffusionConfig (our planners' base) derives the crop from crop_ratio once resize_shape is set.
+    result, lines = run_command(
+        "lerobot-train", "--policy.type=decision_diffuser", "--policy.resize_shape=[96,96]", "--policy.crop_shape=[84,84]",
+        "--dataset.repo_id=local/x", f"--dataset.root={tmp_path / 'data'}", f"--output_dir={tmp_path / 'out'}", home=tmp_path)
+    assert_one_line_error(result, lines, (
+        "--policy.crop_shape=[84, 84] is not used with --policy.resize_shape=[96, 96]: the crop is resize_shape times "
+        "--policy.crop_ratio (1.0, no crop). Pass --policy.crop_ratio instead, e.g. 0.875."))
 
 
 def test_lerobot_train_prints_the_policy_configs_own_message(tmp_path):
@@ -170,6 +181,20 @@ def test_collect_metaworld_bad_flag(tmp_path):
                                 f"--root={tmp_path / 'x'}", "--action_noise=-1", home=tmp_path, process=True)
     assert_one_line_error(result, lines, "--action_noise=-1.0: expected a standard deviation >= 0.")
     assert not (tmp_path / "x").exists()
+
+
+def test_metaworld_runner_bad_flag(tmp_path):
+    result, lines = run_command("lerobot-diffuser-metaworld", "--task=push-v2", f"--output_dir={tmp_path / 'x'}", home=tmp_path)
+    assert_one_line_error(result, lines, (
+        "--task=push-v2: not a Meta-World task of this LeRobot; expected one of its 50 names, e.g. assembly-v3, basketball-v3, "
+        "bin-picking-v3 (lerobot/envs/metaworld_config.json lists them)."))
+    assert not (tmp_path / "x").exists()
+    # draccus reads a list flag as YAML, where an unquoted item with brackets is a nested list gone wrong
+    result, lines = run_command("lerobot-diffuser-metaworld", "--task=reach-v3", "--train_args=[--policy.down_dims=[16,32]]",
+                                home=tmp_path)
+    assert_one_line_error(result, lines, (
+        "--train_args=[--policy.down_dims=[16,32]]: not a value YAML can read (expected ',' or ']', but got '['); quote each "
+        "list item that holds brackets or commas, e.g. '[\"--policy.down_dims=[16,32]\"]'."))
 
 
 def test_policy_server_bad_flag(tmp_path):
@@ -282,7 +307,7 @@ def test_logs_say_each_thing_once(tmp_path):
 OUR_CONFIGS = [
     DiffuserConfig, DecisionDiffuserConfig, FeasibilityConfig, RobosuiteEnvConfig, CollectConfig, ExpertConfig,
     LabelReturnsConfig, DatasetReward, SparseSuccessReward, CompositeReward, RobosuitePandaConfig, RobosuiteExpertConfig,
-    SynthesizeConfig, MetaworldCollectConfig,
+    SynthesizeConfig, MetaworldCollectConfig, MetaworldEvalConfig, MetaworldBenchmarkConfig,
 ]
 
 

@@ -181,3 +181,20 @@ def test_policies_on_the_command_line_add_to_the_config_files_rows_as_the_help_s
     assert cfg.policies["decision_diffuser"] == "outputs/other"
     assert cfg.policies["mpc"] == "builtin"
     assert set(cfg.policies) == {"decision_diffuser", "decision_diffuser_w3", "mpc"}
+
+
+def test_the_meta_world_recipe_is_the_runners_defaults_spelled_out():
+    # configs/metaworld.yaml is the published recipe; `lerobot-diffuser-metaworld --task=X` alone runs the same.
+    from lerobot_diffuser.evaluation.metaworld_benchmark import MetaworldBenchmarkConfig
+
+    from_file = draccus.parse(MetaworldBenchmarkConfig, str(CONFIGS / "metaworld.yaml"), args=["--task=drawer-open-v3"])
+    assert dataclasses.asdict(from_file) == dataclasses.asdict(MetaworldBenchmarkConfig(task="drawer-open-v3"))
+    assert from_file.output_dir == "outputs/metaworld/drawer-open-v3" and set(from_file.policies) == {
+        "diffusion", "diffuser", "decision_diffuser"}
+    from lerobot.configs.train import TrainPipelineConfig
+
+    for policy, flags in from_file.policies.items():  # each policy's flags are lerobot-train's own
+        cfg = draccus.parse(TrainPipelineConfig, args=["--dataset.repo_id=local/x", *from_file.train_args, *flags, "--output_dir=x"])
+        assert cfg.policy.type == policy and cfg.steps == 2000 and cfg.batch_size == 32
+        assert tuple(cfg.policy.resize_shape) == (96, 96) and tuple(cfg.policy.crop_shape) == (84, 84)
+        assert cfg.policy.n_action_steps == 8 and cfg.policy.n_obs_steps == 1 and cfg.policy.pretrained_backbone_weights is None

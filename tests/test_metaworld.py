@@ -56,3 +56,71 @@ def test_a_task_that_is_not_meta_worlds_is_one_line(tmp_path):
     last = result.stderr.strip().splitlines()[-1]
     assert last.startswith("error: --task=push-v2: not a Meta-World task of this LeRobot; expected one of its 50 names")
     assert not (tmp_path / "x").exists()
+
+
+def test_the_evaluation_env_gives_lerobots_observation_and_records_each_episode(tmp_path):
+    import lerobot_diffuser  # noqa: F401  (registers --env.type=metaworld_eval, as LeRobot's plugin discovery does)
+    from lerobot.envs.configs import EnvConfig
+    from lerobot.envs.factory import make_env
+    from lerobot.envs.metaworld import MetaworldEnv
+
+    stock = MetaworldEnv("pick-place-v3", obs_type="pixels_agent_pos")
+    try:
+        expected, _ = stock.reset(seed=1003)
+    finally:
+        stock.close()
+    config_class = EnvConfig.get_choice_class("metaworld_eval")
+    log = tmp_path / "episodes.jsonl"
+    frames = []
+    for noise in (0.0, 8.0, 8.0):
+        envs = make_env(config_class(task="pick-place-v3", episode_length=3, pixel_noise=noise, episode_log=str(log)), n_envs=1)
+        env = envs["metaworld_eval"][0]
+        try:
+            assert env.call("_max_episode_steps") == (3,)
+            observation, _ = env.reset(seed=[1003])
+            frames.append(observation["pixels"][0])
+            assert np.allclose(observation["agent_pos"][0], expected["agent_pos"], atol=1e-6)
+            stepped, *_ = env.step(np.zeros((1, 4), np.float32))
+            # render() (lerobot-eval's videos) gives the frame the policy was just given, before the noise
+            assert np.array_equal(env.call("render")[0], stepped["pixels"][0]) == (noise == 0)
+            for _ in range(2):
+                _, _, terminated, truncated, _ = env.step(np.zeros((1, 4), np.float32))
+            assert truncated[0] and not terminated[0]
+        finally:
+            env.close()
+    clean, noisy, again = frames
+    assert np.array_equal(clean, expected["pixels"])  # at the defaults, LeRobot's own frame
+    difference = noisy.astype(float) - clean
+    assert 7.0 < difference[(clean > 30) & (clean < 225)].std() < 9.0 and np.array_equal(noisy, again)  # seeded by the episode
+    records = [json.loads(line) for line in log.read_text().splitlines()]
+    assert [(r["task"], r["seed"], r["steps"], r["success"]) for r in records] == [("pick-place-v3", 1003, 3, False)] * 3
+    assert records[0]["closest_distance"] <= records[0]["first_distance"]
+
+
+def test_the_runner_collects_labels_trains_and_evaluates_a_task_at_toy_size(tmp_path):
+    out = tmp_path / "run"
+    tiny = ["--steps=2", "--batch_size=2", "--save_freq=2", "--log_freq=1", "--seed=1000", "--wandb.enable=false",
+            "--policy.push_to_hub=false", "--policy.device=cpu", "--policy.horizon=8", "--policy.n_action_steps=4",
+            "--policy.n_obs_steps=1", "--policy.down_dims=[16,32]", "--policy.diffusion_step_embed_dim=16",
+            "--policy.spatial_softmax_num_keypoints=8", "--policy.resize_shape=[64,64]", "--policy.crop_ratio=0.875",
+            "--policy.pretrained_backbone_weights=null"]
+    args = ["--task=reach-v3", f"--output_dir={out}", "--demonstrations=2", "--collect_max_steps=60", "--eval_episodes=2",
+            "--episode_length=8", f"--train_args={json.dumps(tiny)}",
+            "--policies={diffusion: [--policy.type=diffusion], decision_diffuser: [--policy.type=decision_diffuser]}"]
+    result = run_cli("lerobot-diffuser-metaworld", *args)
+    assert result.stdout.count("$ lerobot-train") == 2 and result.stdout.count("$ lerobot-eval") == 4
+    results = json.loads((out / "results.json").read_text())
+    assert [(r["policy"], r["row"]) for r in results["rows"]] == [
+        (p, row) for p in ("diffusion", "decision_diffuser") for row in ("none", "pixel_noise=8")]
+    for row in results["rows"]:
+        assert row["n"] == 2 and row["pc_success"] == 100 * row["successes"] / 2
+        assert sum(row["failures"].values()) == 2 - row["successes"] and row["train_s"] > 0 and row["eval_s"] > 0
+    assert "| decision_diffuser | pixel_noise=8 |" in (out / "results.md").read_text()
+    # The same command again keeps every finished step; other settings on the same folder are refused.
+    again = run_cli("lerobot-diffuser-metaworld", *args)
+    assert "$ lerobot" not in again.stdout and again.stdout.count("kept ") == 6
+    refused = run_in_process("lerobot-diffuser-metaworld", *args, "--eval_episodes=3")
+    assert refused.returncode == 2
+    assert refused.stderr.strip().splitlines()[-1] == (
+        f"error: --output_dir={out} holds a run with other settings (eval_episodes); pass a new --output_dir, "
+        "or the same settings to go on with it.")

@@ -49,6 +49,7 @@ import sys
 import typing
 from pathlib import Path
 
+import yaml
 from draccus import argparsing
 from draccus.choice_types import CHOICE_TYPE_KEY
 from draccus.parsers import decoding
@@ -306,6 +307,23 @@ def _parse_known_args(self, args=None, namespace=None, *, is_parse_args=False):
         if is_ours(self.config_class) or _from_our_config(error) or _OWN_COMMAND[0]:
             fail(user_message(error))
         raise
+    except yaml.YAMLError as error:  # draccus reads each value as YAML; its error names no flag
+        if is_ours(self.config_class) or _OWN_COMMAND[0]:
+            fail(_yaml_message(sys.argv[1:] if args is None else args, error))
+        raise
+
+
+def _yaml_message(args, error) -> str:
+    problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+    for arg in args:
+        flag, equals, value = str(arg).partition("=")
+        if flag.startswith("--") and equals:
+            try:
+                yaml.safe_load(value)
+            except yaml.YAMLError:
+                return (f"{flag}={value}: not a value YAML can read ({problem}); quote each list item that holds "
+                        "brackets or commas, e.g. '[\"--policy.down_dims=[16,32]\"]'.")
+    return f"a flag's value is not YAML ({problem}); quote list items that hold brackets or commas."
 
 
 @functools.lru_cache(maxsize=256)

@@ -67,16 +67,16 @@ class MetaworldCollectConfig:
 
 def _make_env(task: str):
     try:
-        from lerobot.envs.metaworld import TASK_DESCRIPTIONS, MetaworldEnv
+        from lerobot.envs.metaworld import MetaworldEnv
+
+        from lerobot_diffuser.envs.metaworld_env import check_task
     except ImportError as error:  # metaworld is a dependency of this package; a broken install says so
         raise MetaworldCollectionError(f"Meta-World is not importable ({error}); pip install metaworld==3.0.0.") from None
-    if task not in TASK_DESCRIPTIONS:
-        names = sorted(TASK_DESCRIPTIONS)
-        raise MetaworldCollectionError(
-            f"--task={task}: not a Meta-World task of this LeRobot; expected one of its {len(names)} names, e.g. "
-            f"{', '.join(names[:3])} (lerobot/envs/metaworld_config.json lists them)."
-        )
-    return MetaworldEnv(task, obs_type="pixels_agent_pos"), TASK_DESCRIPTIONS[task]
+    try:
+        description = check_task(task)
+    except ValueError as error:
+        raise MetaworldCollectionError(str(error)) from None
+    return MetaworldEnv(task, obs_type="pixels_agent_pos"), description
 
 
 def _features(use_videos: bool) -> dict:

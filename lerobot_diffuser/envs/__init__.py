@@ -1,4 +1,5 @@
-"""robosuite tasks for LeRobot: `--env.type=robosuite --env.task=Lift|ObstacleReach|EdgeGrasp`.
+"""robosuite tasks for LeRobot: `--env.type=robosuite --env.task=Lift|ObstacleReach|EdgeGrasp`, and
+`--env.type=metaworld_eval` (LeRobot's Meta-World env with episode records and camera noise).
 
 Importing this package registers the `robosuite` EnvConfig into LeRobot and the gymnasium ids
 `lerobot_diffuser/<task>-v0` of every registered task. robosuite and MuJoCo are
@@ -8,7 +9,7 @@ discovery stays cheap for commands that never touch these tasks.
 
 import gymnasium as gym
 
-from lerobot_diffuser.envs.configs import RobosuiteEnvConfig, gym_id
+from lerobot_diffuser.envs.configs import METAWORLD_GYM_ID, MetaworldEvalConfig, RobosuiteEnvConfig, gym_id
 from lerobot_diffuser.envs.spec import TASKS
 
 for _task in TASKS:
@@ -18,6 +19,8 @@ for _task in TASKS:
             entry_point="lerobot_diffuser.envs.robosuite_env:RobosuiteGymEnv",
             kwargs={"task": _task},
         )
+if METAWORLD_GYM_ID not in gym.registry:
+    gym.register(id=METAWORLD_GYM_ID, entry_point="lerobot_diffuser.envs.metaworld_env:MetaworldEvalEnv")
 
 
 def make_robosuite_env(config: RobosuiteEnvConfig) -> gym.Env:
@@ -25,4 +28,4 @@ def make_robosuite_env(config: RobosuiteEnvConfig) -> gym.Env:
     return gym.make(config.gym_id, disable_env_checker=config.disable_env_checker, **config.gym_kwargs)
 
 
-__all__ = ["RobosuiteEnvConfig", "make_robosuite_env", "TASKS"]
+__all__ = ["MetaworldEvalConfig", "RobosuiteEnvConfig", "make_robosuite_env", "TASKS"]

@@ -3,6 +3,8 @@
     lerobot-eval --policy.path=CKPT --env.type=robosuite --env.task=ObstacleReach --eval.n_episodes=10
     lerobot-train ... --env.type=robosuite --env.task=ObstacleReach --env_eval_freq=5000
 
+and `--env.type=metaworld_eval`: LeRobot's Meta-World env with per-episode records and camera noise.
+
 `make_env` builds it through the gymnasium registry (`lerobot_diffuser/<task>-v0`, registered on
 import of `lerobot_diffuser.envs`) with `gym_kwargs`, so gymnasium's TimeLimit supplies the
 `_max_episode_steps` that `lerobot-eval` reads.
@@ -14,6 +16,7 @@ from dataclasses import dataclass, field
 
 from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.envs.configs import EnvConfig
+from lerobot.envs.configs import MetaworldEnv as MetaworldEnvConfig
 from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_IMAGES, OBS_STATE
 
 from lerobot_diffuser.config_checks import check_finite
@@ -144,3 +147,58 @@ class RobosuiteEnvConfig(EnvConfig):
             "max_episode_steps": self.episode_length,
             **self.task_reward_weights,
         }
+
+
+METAWORLD_GYM_ID = f"{GYM_NAMESPACE}/metaworld-v0"
+# Meta-World's own episode limit (`max_path_length`): what `lerobot-eval --env.type=metaworld` runs.
+METAWORLD_MAX_STEPS = 500
+
+
+@EnvConfig.register_subclass("metaworld_eval")
+@dataclass
+class MetaworldEvalConfig(MetaworldEnvConfig):
+    """LeRobot's Meta-World env (`--env.type=metaworld`: the same MetaworldEnv class, camera, observation and
+    success) with what an evaluation panel needs: one record per episode for failure labels, a camera-noise
+    perturbation, and an honoured episode length. At the defaults a policy sees exactly what
+    `--env.type=metaworld` gives it. One task per run (no difficulty groups)."""
+
+    # A Meta-World task, one of its 50 `-v3` names (e.g. reach-v3, drawer-open-v3, pick-place-v3).
+    task: str = "reach-v3"
+    # Steps before an episode is truncated; 500 is Meta-World's limit and what `--env.type=metaworld` runs.
+    episode_length: int = METAWORLD_MAX_STEPS
+    # Std of Gaussian noise added to every camera pixel, in uint8 levels (0-255), drawn from the episode's seed; 0 = none.
+    pixel_noise: float = 0.0
+    # A JSON-lines file each finished episode appends one record to (seed, steps, success, object-to-goal distances); empty = none.
+    episode_log: str = ""
+
+    def __post_init__(self):
+        check_finite(self, "--env.")
+        from lerobot_diffuser.envs.metaworld_env import check_task
+
+        check_task(self.task, "--env.task")
+        if not 1 <= self.episode_length <= METAWORLD_MAX_STEPS:
+            raise ValueError(f"--env.episode_length={self.episode_length}: expected 1 to {METAWORLD_MAX_STEPS} "
+                             "(Meta-World's own limit).")
+        if self.pixel_noise < 0:
+            raise ValueError(f"--env.pixel_noise={self.pixel_noise}: expected a standard deviation >= 0.")
+        if self.obs_type != "pixels_agent_pos":
+            raise ValueError(f"--env.obs_type={self.obs_type!r}: expected pixels_agent_pos (the camera and agent_pos).")
+        super().__post_init__()
+
+    @property
+    def package_name(self) -> str:
+        return "lerobot_diffuser.envs"
+
+    @property
+    def gym_id(self) -> str:
+        return METAWORLD_GYM_ID
+
+    @property
+    def gym_kwargs(self) -> dict:
+        return {"task": self.task, "pixel_noise": self.pixel_noise, "episode_log": self.episode_log,
+                "episode_length": self.episode_length, "max_episode_steps": self.episode_length}
+
+    def create_envs(self, n_envs: int, use_async_envs: bool = False):
+        # LeRobot's default single-task path (gym.make of gym_id, gymnasium's TimeLimit supplying the
+        # `_max_episode_steps` lerobot-eval reads), not Meta-World's difficulty-group builder.
+        return EnvConfig.create_envs(self, n_envs, use_async_envs)

@@ -130,6 +130,16 @@ class PlannerConfig(DiffusionConfig):
                 f"Use e.g. --policy.horizon={max(downsampling, self.horizon // downsampling * downsampling)} "
                 "or fewer --policy.down_dims."
             )
+        if self.resize_shape is not None and self.crop_shape is not None:
+            # LeRobot's DiffusionConfig replaces crop_shape by the one crop_ratio gives once resize_shape is set
+            derived = None if self.crop_ratio >= 1.0 else tuple(int(d * self.crop_ratio) for d in self.resize_shape)
+            if tuple(self.crop_shape) != derived:
+                raise ValueError(
+                    f"--policy.crop_shape={list(self.crop_shape)} is not used with --policy.resize_shape="
+                    f"{list(self.resize_shape)}: the crop is resize_shape times --policy.crop_ratio ({self.crop_ratio}, "
+                    f"{'no crop' if derived is None else list(derived)}). Pass --policy.crop_ratio instead, e.g. "
+                    f"{self.crop_shape[0] / self.resize_shape[0]:g}."
+                )
         super().__post_init__()
         if self.action_validity_key is not None and not self.action_validity_key.startswith(OBS_PREFIX):
             raise ValueError(

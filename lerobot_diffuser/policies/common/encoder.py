@@ -55,10 +55,17 @@ class ObservationEncoder(nn.Module):
         camera_features: dict[str, Tensor] = {}
         for group, cameras in self.encoder_cameras.items():
             # All cameras of one group in a single backbone forward: (B * n_obs * n_cam, C, H, W).
-            images = torch.stack([batch[key][:, history] for key in cameras], dim=2)
+            images = torch.stack([_with_time_axis(batch[key], self.n_obs_steps)[:, history] for key in cameras], dim=2)
             encoded = self.rgb_encoders[group.replace(".", "_")](images.flatten(0, 2))
             encoded = encoded.reshape(batch_size, self.n_obs_steps, len(cameras), -1)
             for i, key in enumerate(cameras):
                 camera_features[key] = encoded[:, :, i]
         features += [camera_features[key] for key in self.camera_keys]
         return torch.cat(features, dim=-1).flatten(start_dim=1)
+
+
+def _with_time_axis(frames: Tensor, n_obs_steps: int) -> Tensor:
+    """(B, T, C, H, W) frames. LeRobot's video reader drops the time axis of a one-frame window (it
+    squeezes the decoded frames; image features keep it), so a video camera at n_obs_steps=1 arrives
+    as (B, C, H, W)."""
+    return frames.unsqueeze(1) if frames.ndim == 4 and n_obs_steps == 1 else frames

@@ -5,7 +5,7 @@
 # user who trains the recipe again should expect, beside the first training's rows
 # (obstacle_reach_4000_hold_id_state_noise_guidance.yaml, same seeds and perturbations). It chooses
 # nothing; written after the validation rows.
-#   lerobot-diffuser-eval --config_path=configs/eval/obstacle_reach_4000_hold_id_state_noise_seed1001_guidance.yaml --workers=2
+#   lerobot-diffuser-eval --config_path=experiments/2026-12-18-head-for-noisy-sensors/obstacle_reach_4000_hold_id_state_noise_seed1001_guidance.yaml --workers=2
 env:
   type: robosuite
   task: ObstacleReach
