@@ -198,3 +198,17 @@ def test_the_meta_world_recipe_is_the_runners_defaults_spelled_out():
         assert cfg.policy.type == policy and cfg.steps == 2000 and cfg.batch_size == 32
         assert tuple(cfg.policy.resize_shape) == (96, 96) and tuple(cfg.policy.crop_shape) == (84, 84)
         assert cfg.policy.n_action_steps == 8 and cfg.policy.n_obs_steps == 1 and cfg.policy.pretrained_backbone_weights is None
+
+
+def test_the_previous_releases_decision_diffuser_defaults_stay_runnable_as_flags():
+    # issue "Defaults that hold on tasks nobody tuned on": the reference every later default is measured against
+    from lerobot.configs.train import TrainPipelineConfig
+
+    text = (EXPERIMENTS / "2026-12-24-defaults-over-every-task" / "README.md").read_text()
+    section = text.split("## The reference that does not move", 1)[1].split("\n\n")
+    block = next(paragraph for paragraph in section if paragraph.startswith("    --policy."))  # the indented flags
+    flags = re.findall(r"--policy\.\w+=\S+", block)
+    assert len(flags) == 8
+    cfg = draccus.parse(TrainPipelineConfig, args=["--dataset.repo_id=local/x", "--policy.type=decision_diffuser", *flags])
+    assert (cfg.policy.guidance_weight, cfg.policy.n_action_steps, cfg.policy.state_filter_gain) == (1.2, 8, None)
+    assert not cfg.policy.inverse_dynamics_observation and cfg.policy.inverse_dynamics_lr is None

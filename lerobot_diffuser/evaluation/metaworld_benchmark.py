@@ -43,7 +43,8 @@ from lerobot_diffuser.evaluation.metrics import wilson
 RUN_FILE = "run.json"
 # A failed episode whose closest distance to the goal is above this fraction of its first: no progress.
 NO_PROGRESS_FRACTION = 0.9
-# Fields that change what is measured only for rows not yet run; everything else must match on a rerun.
+# The one field a rerun on the same folder may change (how many envs run at once; the panel's seeds stay);
+# every other must match run.json.
 _EVAL_ONLY = {"eval_batch_size"}
 
 
