@@ -119,6 +119,14 @@ def test_the_runner_collects_labels_trains_and_evaluates_a_task_at_toy_size(tmp_
     # The same command again keeps every finished step; other settings on the same folder are refused.
     again = run_cli("lerobot-diffuser-metaworld", *args)
     assert "$ lerobot" not in again.stdout and again.stdout.count("kept ") == 6
+    # A rerun may choose its rows: one of the policies, no perturbation row.
+    subset = run_cli("lerobot-diffuser-metaworld", *args[:-1], "--policies={decision_diffuser: [--policy.type=decision_diffuser]}",
+                     "--pixel_noise=0")
+    assert "$ lerobot" not in subset.stdout and subset.stdout.count("kept ") == 2
+    assert [(r["policy"], r["row"]) for r in json.loads((out / "results.json").read_text())["rows"]] == [("decision_diffuser", "none")]
+    other_flags = run_in_process("lerobot-diffuser-metaworld", *args[:-1],
+                                 "--policies={decision_diffuser: [--policy.type=decision_diffuser, --policy.guidance_weight=2.0]}")
+    assert other_flags.returncode == 2 and "holds a run with other settings (policies.decision_diffuser)" in other_flags.stderr
     refused = run_in_process("lerobot-diffuser-metaworld", *args, "--eval_episodes=3")
     assert refused.returncode == 2
     assert refused.stderr.strip().splitlines()[-1] == (

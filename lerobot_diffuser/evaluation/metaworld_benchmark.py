@@ -18,7 +18,8 @@ closer to the goal than after the first step; `short_of_goal`: it did, but never
 success radius).
 
 A run that stopped goes on where it stopped with the same command: a finished step (a dataset, a
-checkpoint, an evaluation) is kept, and the run refuses to mix settings, since `run.json` records them.
+checkpoint, an evaluation) is kept. A rerun may run some of the policies or no perturbation row; it refuses
+other data, recipe or panel settings, and other flags for a policy the folder holds (`run.json` records them).
 """
 
 from __future__ import annotations
@@ -43,9 +44,9 @@ from lerobot_diffuser.evaluation.metrics import wilson
 RUN_FILE = "run.json"
 # A failed episode whose closest distance to the goal is above this fraction of its first: no progress.
 NO_PROGRESS_FRACTION = 0.9
-# The one field a rerun on the same folder may change (how many envs run at once; the panel's seeds stay);
-# every other must match run.json.
-_EVAL_ONLY = {"eval_batch_size"}
+# Fields a rerun on the same folder may change: which perturbation row it runs and how many envs run at once
+# (the panel's seeds stay); `policies` may be a subset (see _check_run_record); every other must match run.json.
+_ROW_CHOICE = {"eval_batch_size", "pixel_noise"}
 
 
 def _recipe() -> list[str]:
@@ -152,18 +153,25 @@ def _run(command: list[str]) -> float:
 
 
 def _check_run_record(out: Path, cfg: MetaworldBenchmarkConfig) -> None:
-    record = {k: v for k, v in dataclasses.asdict(cfg).items() if k not in _EVAL_ONLY}
+    """Refuse to mix settings in one folder. A rerun may pick which rows it runs (a subset of --policies, another
+    or no --pixel_noise row) and how many envs run at once; a policy it shares with the folder must have the same
+    flags, and everything else (data, recipe, panel) must match. run.json keeps every policy the folder holds."""
+    record = {k: v for k, v in dataclasses.asdict(cfg).items() if k not in _ROW_CHOICE}
     path = out / RUN_FILE
+    policies = dict(cfg.policies)
     if path.exists():
         before = json.loads(path.read_text())
-        changed = sorted(k for k in set(before) | set(record) if before.get(k) != record.get(k))
+        changed = sorted(k for k in set(before) | set(record) if k != "policies" and before.get(k) != record.get(k))
+        changed += sorted(f"policies.{name}" for name, flags in cfg.policies.items()
+                          if before.get("policies", {}).get(name, flags) != flags)
         if changed:
             raise EvaluationError(f"--output_dir={out} holds a run with other settings ({', '.join(changed)}); pass a new "
                                   "--output_dir, or the same settings to go on with it.")
+        policies = {**before.get("policies", {}), **policies}
     elif out.exists() and any(out.iterdir()):
         raise EvaluationError(f"--output_dir={out} exists and is not a run of this command (no {RUN_FILE}); choose a new folder.")
     out.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(record, indent=2))
+    path.write_text(json.dumps({**record, "policies": policies}, indent=2))
 
 
 def _timed(out: Path, step: str, command: list[str], done: Path) -> float:
