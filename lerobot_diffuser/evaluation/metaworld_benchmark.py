@@ -161,7 +161,7 @@ def _check_run_record(out: Path, cfg: MetaworldBenchmarkConfig) -> None:
     policies = dict(cfg.policies)
     if path.exists():
         before = json.loads(path.read_text())
-        changed = sorted(k for k in set(before) | set(record) if k != "policies" and before.get(k) != record.get(k))
+        changed = sorted(k for k in (set(before) | set(record)) - _ROW_CHOICE - {"policies"} if before.get(k) != record.get(k))
         changed += sorted(f"policies.{name}" for name, flags in cfg.policies.items()
                           if before.get("policies", {}).get(name, flags) != flags)
         if changed:
