@@ -302,7 +302,8 @@ def _float_fields(config_class) -> list[str]:
 
 # The configs that need other fields set before their own checks run.
 _REQUIRED = {"LabelReturnsConfig": {"repo_id": "local/x"}, "SynthesizeConfig": {"policy_path": "x", "repo_id": "local/x", "root": "x"},
-             "MetaworldCollectConfig": {"task": "reach-v3", "repo_id": "local/x", "root": "x"}}
+             "MetaworldCollectConfig": {"task": "reach-v3", "repo_id": "local/x", "root": "x"},
+             "MetaworldBenchmarkConfig": {"task": "reach-v3"}}
 
 
 @pytest.mark.parametrize("config_class", [c for c in _our_configs() if _float_fields(c)], ids=lambda c: c.__name__)
