@@ -87,7 +87,7 @@ class MetaworldBenchmarkConfig:
     reward: str = "sparse_success"
     # Discount of the returns-to-go.
     discount: float = 0.99
-    # Policy name -> its own lerobot-train flags (with --policy.type); each is trained with train_args too. Default: diffusion, diffuser, decision_diffuser.
+    # Policy name -> its own lerobot-train flags (with --policy.type), each trained with train_args too; default: the three. Beside --config_path these add to the file's (draccus merges).
     policies: dict[str, list[str]] = field(default_factory=_policies)
     # lerobot-train flags every policy gets: the camera recipe (steps, batch, image size, crop, encoder, seed).
     train_args: list[str] = field(default_factory=_recipe)
