@@ -27,8 +27,12 @@ $(STAMP): pyproject.toml
 		echo "creating $(VENV) with $$py"; \
 		$$py -m venv $(VENV); \
 	fi
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[test]'
+	$(PY) -m pip install -q --retries 10 --upgrade pip
+	@# The package index's downloads are sometimes cut short: resume them and, failing that, try the install again.
+	@for attempt in 1 2 3; do \
+		$(PY) -m pip install -q --retries 10 --resume-retries 20 -e '.[test]' && exit 0; \
+		echo "pip install failed (attempt $$attempt of 3); retrying" >&2; sleep 10; \
+	done; exit 1
 	@touch $(STAMP)
 
 demo: $(STAMP)
