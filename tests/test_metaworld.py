@@ -119,10 +119,14 @@ def test_the_runner_collects_labels_trains_and_evaluates_a_task_at_toy_size(tmp_
     # The same command again keeps every finished step; other settings on the same folder are refused.
     again = run_cli("lerobot-diffuser-metaworld", *args)
     assert "$ lerobot" not in again.stdout and again.stdout.count("kept ") == 6
-    # A rerun may choose its rows: one of the policies, no perturbation row.
+    # A rerun may choose its rows: one of the policies, no perturbation row. An evaluation stopped after
+    # lerobot-eval but before its timing file was written is run again from an empty folder.
+    (out / "timing" / "eval_decision_diffuser_none.json").unlink()
     subset = run_cli("lerobot-diffuser-metaworld", *args[:-1], "--policies={decision_diffuser: [--policy.type=decision_diffuser]}",
                      "--pixel_noise=0")
-    assert "$ lerobot" not in subset.stdout and subset.stdout.count("kept ") == 2
+    assert subset.stdout.count("$ lerobot-eval") == 1 and "$ lerobot-train" not in subset.stdout
+    assert "removing the unfinished evaluation" in subset.stdout and subset.stdout.count("kept ") == 1
+    assert len((out / "eval" / "decision_diffuser" / "none" / "episodes.jsonl").read_text().splitlines()) == 2
     assert [(r["policy"], r["row"]) for r in json.loads((out / "results.json").read_text())["rows"]] == [("decision_diffuser", "none")]
     other_flags = run_in_process("lerobot-diffuser-metaworld", *args[:-1],
                                  "--policies={decision_diffuser: [--policy.type=decision_diffuser, --policy.guidance_weight=2.0]}")

@@ -239,7 +239,10 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
             raise EvaluationError(f"{checkpoint} is a {trained} checkpoint, not the {asked} asked for; delete {train_dir} and rerun.")
         for row, env_flags in cfg.rows.items():
             row_dir = out / "eval" / policy / row
-            if row_dir.exists() and not (row_dir / "eval_info.json").exists():
+            # Unfinished: lerobot-eval stopped before its eval_info.json, or this command before its timing file
+            # (run again into the same folder, the env's episode log would hold the panel twice).
+            finished = (row_dir / "eval_info.json").exists() and (out / "timing" / f"eval_{policy}_{row}.json").exists()
+            if row_dir.exists() and not finished:
                 print(f"removing the unfinished evaluation {row_dir}", flush=True)
                 shutil.rmtree(row_dir)
             eval_s = _timed(out, f"eval_{policy}_{row}", [
