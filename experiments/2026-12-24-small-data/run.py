@@ -75,7 +75,7 @@ def main() -> None:
         for policy_type in ("diffusion", "diffuser", "decision_diffuser"):
             if policy_type == "diffusion" and raw is None:
                 continue
-            name = f"{policy_type}__{row}"
+            name = f"{policy_type}_{row}"
             train_dir = out / "train" / name
             checkpoint = train_dir / "checkpoints" / "last" / "pretrained_model"
             extra = [*STATE_SIZE, *DIFFUSION_STATE, *DIFFUSION] if policy_type == "diffusion" else [
