@@ -8,6 +8,7 @@ the two cannot drift apart).
 """
 
 import argparse
+import json
 import shutil
 from pathlib import Path
 
@@ -93,9 +94,28 @@ def main() -> None:
     step("eval", eval_dir, [str(BIN / "lerobot-diffuser-eval"), *TASK, *ENV, f"--policies={{{rows}}}",
                                   f"--seeds={SEEDS}", f"--perturbations={PERTURBATIONS}",
                                   f"--output_dir={eval_dir}"])
-    from lerobot_diffuser.evaluation.report import summary_table
+    (out / "table.md").write_text(table(json.loads((eval_dir / "metrics.json").read_text())["rows"]))
+    print((out / "table.md").read_text())
 
-    print(summary_table(eval_dir))
+
+def _cell(metric: dict) -> str:
+    return f"{round(30 * metric['value'])} [{100 * metric['low']:.0f}, {100 * metric['high']:.0f}]"
+
+
+def table(rows: dict) -> str:
+    """The README's table: per data row and policy, successes and colliding episodes of 30, with Wilson intervals (%)."""
+    lines = ["| data | policy | success, clean (of 30) [95%] | colliding, clean | success, obs_noise=0.01 | colliding, "
+             "obs_noise=0.01 | failure labels, clean |", "|---|---|---|---|---|---|---|"]
+    for row in ROWS:
+        for policy_type in ("diffusion", "diffuser", "decision_diffuser"):
+            clean, noisy = rows.get(f"{policy_type}_{row}|none"), rows.get(f"{policy_type}_{row}|obs_noise=0.01")
+            if clean is None:
+                lines.append(f"| {row} | {policy_type} | (cannot use action-free episodes: its expert_20 row) | | | | |")
+                continue
+            labels = ", ".join(f"{k} {v}" for k, v in sorted(clean["failure_labels"].items())) or "none"
+            lines.append(f"| {row} | {policy_type} | {_cell(clean['success_rate'])} | {_cell(clean['collision_rate'])} | "
+                         f"{_cell(noisy['success_rate'])} | {_cell(noisy['collision_rate'])} | {labels} |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
