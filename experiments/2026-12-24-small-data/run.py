@@ -36,15 +36,11 @@ ROWS = {
 }
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--output_dir", default="outputs/small_data")
-    out = Path(parser.parse_args().output_dir).resolve()
-    data, logs = out / "data", out / "logs"
-    logs.mkdir(parents=True, exist_ok=True)
+def make_step(out: Path, logs: Path):
+    """A `step(name, clear, command, env)` that runs `command` unless it finished before (its marker under
+    out/done/); a partial output (`clear`) is removed first."""
 
     def step(name: str, clear: Path, command: list[str], env: dict[str, str] | None = None) -> None:
-        """Run `command` unless it finished before (its marker under done/); a partial output is cleared first."""
         marker = out / "done" / name
         if marker.exists():
             print(f"(done before) {name}", flush=True)
@@ -53,6 +49,29 @@ def main() -> None:
         run(command, logs / f"{name}.log", env)
         marker.parent.mkdir(exist_ok=True)
         marker.touch()
+
+    return step
+
+
+def train_command(policy_type: str, root: Path, train_dir: Path) -> tuple[list[str], dict[str, str] | None]:
+    """The rule's `lerobot-train` command (and its extra environment) for one policy on one dataset."""
+    extra = [*STATE_SIZE, *DIFFUSION_STATE, *DIFFUSION] if policy_type == "diffusion" else [
+        *STATE_SIZE, f"--policy.ema_start_step={int(0.6 * STEPS)}"]
+    schedule = [f"--steps={STEPS}", f"--save_freq={STEPS}", f"--log_freq={STEPS // 10}"]
+    command = [str(BIN / "lerobot-train"), f"--policy.type={policy_type}", f"--dataset.repo_id=local/{root.name}",
+               f"--dataset.root={root}", "--policy.push_to_hub=false", "--policy.device=cpu", *extra, *schedule,
+               "--wandb.enable=false", f"--output_dir={train_dir}"]
+    return command, {"LEROBOT_DIFFUSER_FAST_QUERIES": "1"} if policy_type == "diffusion" else None
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--output_dir", default="outputs/small_data")
+    out = Path(parser.parse_args().output_dir).resolve()
+    data, logs = out / "data", out / "logs"
+    logs.mkdir(parents=True, exist_ok=True)
+
+    step = make_step(out, logs)
 
     for name, (episodes, seed, flags) in COLLECTIONS.items():
         step(f"collect_{name}", data / name, [str(BIN / "lerobot-diffuser-collect"), *TASK, *ENV, *COLLECT, *flags,
@@ -70,7 +89,6 @@ def main() -> None:
                                  f"--root={data / source}", f"--output_repo_id=local/{labelled}",
                                  f"--output_root={data / labelled}", *LABELS, *extra])
 
-    schedule = [f"--steps={STEPS}", f"--save_freq={STEPS}", f"--log_freq={STEPS // 10}"]
     policies = {}
     for row, (raw, labelled) in ROWS.items():
         for policy_type in ("diffusion", "diffuser", "decision_diffuser"):
@@ -79,14 +97,8 @@ def main() -> None:
             name = f"{policy_type}_{row}"
             train_dir = out / "train" / name
             checkpoint = train_dir / "checkpoints" / "last" / "pretrained_model"
-            extra = [*STATE_SIZE, *DIFFUSION_STATE, *DIFFUSION] if policy_type == "diffusion" else [
-                *STATE_SIZE, f"--policy.ema_start_step={int(0.6 * STEPS)}"]
             root = data / (raw if policy_type == "diffusion" else labelled)
-            step(f"train_{name}", train_dir, [str(BIN / "lerobot-train"), f"--policy.type={policy_type}",
-                              f"--dataset.repo_id=local/{root.name}", f"--dataset.root={root}",
-                              "--policy.push_to_hub=false", "--policy.device=cpu", *extra, *schedule,
-                              "--wandb.enable=false", f"--output_dir={train_dir}"],
-                 env={"LEROBOT_DIFFUSER_FAST_QUERIES": "1"} if policy_type == "diffusion" else None)
+            step(f"train_{name}", train_dir, *train_command(policy_type, root, train_dir))
             policies[name] = checkpoint
 
     eval_dir = out / "eval"
