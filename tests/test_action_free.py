@@ -103,3 +103,16 @@ def test_lerobot_train_on_a_marked_dataset_and_a_missing_validity_column(marked,
     assert last.startswith(f"error: --policy.action_validity_key={ACTION_VALIDITY_FEATURE}: the dataset has no such column")
     assert "lerobot-diffuser-label-returns --action_free_episodes=[...]" in last
     assert "Traceback" not in result.stderr
+
+
+def test_a_camera_dataset_with_action_free_episodes_trains_and_records_the_mask(pusht_image_dataset, tmp_path):
+    # The masking is per frame and does not look at the observation: the same labeller flag and the same
+    # `lerobot-train` command serve a camera dataset (frames recorded by cameras and encoders, no actions).
+    marked = tmp_path / "marked"
+    _label(pusht_image_dataset.parent / f"{pusht_image_dataset.name}_raw", marked, ACTION_FREE)
+    frames = _frames(marked)
+    assert set(np.asarray(frames[ACTION_VALIDITY_FEATURE].tolist(), dtype=float).ravel()[frames["episode_index"].to_numpy() == 1]) == {0.0}
+    run_cli("lerobot-train", *train_args("decision_diffuser", marked, tmp_path / "train", 2))
+    config = json.loads((tmp_path / "train" / "checkpoints" / "last" / "pretrained_model" / "config.json").read_text())
+    assert ACTION_VALIDITY_FEATURE in config["condition_features"] and ACTION_VALIDITY_FEATURE not in config["input_features"]
+    assert any(key.startswith("observation.image") for key in config["input_features"])
