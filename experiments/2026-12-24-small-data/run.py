@@ -114,11 +114,12 @@ def _cell(metric: dict) -> str:
     return f"{round(30 * metric['value'])} [{100 * metric['low']:.0f}, {100 * metric['high']:.0f}]"
 
 
-def table(rows: dict) -> str:
-    """The README's table: per data row and policy, successes and colliding episodes of 30, with Wilson intervals (%)."""
+def table(rows: dict, data_rows=ROWS) -> str:
+    """The README's table: per data row (`data_rows`) and policy, successes and colliding episodes of 30, with Wilson
+    intervals (%)."""
     lines = ["| data | policy | success, clean (of 30) [95%] | colliding, clean | success, obs_noise=0.01 | colliding, "
              "obs_noise=0.01 | failure labels, clean |", "|---|---|---|---|---|---|---|"]
-    for row in ROWS:
+    for row in data_rows:
         for policy_type in ("diffusion", "diffuser", "decision_diffuser"):
             clean, noisy = rows.get(f"{policy_type}_{row}|none"), rows.get(f"{policy_type}_{row}|obs_noise=0.01")
             if clean is None:

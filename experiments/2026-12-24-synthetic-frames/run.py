@@ -177,8 +177,7 @@ def main() -> None:
     step("eval", eval_dir, [str(small.BIN / "lerobot-diffuser-eval"), *small.TASK, *small.ENV, f"--policies={{{rows}}}",
                             f"--seeds={small.SEEDS}", f"--perturbations={small.PERTURBATIONS}", f"--output_dir={eval_dir}"])
     metrics = json.loads((eval_dir / "metrics.json").read_text())["rows"]
-    small.ROWS = {"expert_20": None, **{size: None for size in SIZES}}  # the rows `table` walks
-    (out / "table.md").write_text(small.table(metrics))
+    (out / "table.md").write_text(small.table(metrics, ["expert_20", *SIZES]))
     print((out / "table.md").read_text())
 
 
