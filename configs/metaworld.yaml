@@ -5,7 +5,10 @@
 #   lerobot-diffuser-metaworld --config_path=configs/metaworld.yaml --task=reach-v3
 #   lerobot-diffuser-metaworld --config_path=configs/metaworld.yaml --task=drawer-open-v3
 #   lerobot-diffuser-metaworld --config_path=configs/metaworld.yaml --task=pick-place-v3
-# Each run writes outputs/metaworld/<task>/results.{json,md}. These are the command's defaults, spelled out.
+# Each run writes outputs/metaworld/<task>/results.{json,md}. These are the command's defaults, spelled out, except
+# pixel_noise: 52 levels at 480x480 is a std of about 8 levels after the policies' resize to 96x96
+# (experiments/2026-12-24-metaworld-noise-row); reach-v3's published perturbation row ran at --pixel_noise=8
+# (1.1 levels after the resize), chosen before this was measured.
 demonstrations: 50
 action_noise: 0.1
 collect_seed: 100000
@@ -25,4 +28,4 @@ eval_episodes: 50
 eval_seed: 1000
 eval_batch_size: 0
 episode_length: 500
-pixel_noise: 8.0
+pixel_noise: 52.0

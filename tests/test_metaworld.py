@@ -111,11 +111,11 @@ def test_the_runner_collects_labels_trains_and_evaluates_a_task_at_toy_size(tmp_
     assert result.stdout.count("$ lerobot-train") == 2 and result.stdout.count("$ lerobot-eval") == 4
     results = json.loads((out / "results.json").read_text())
     assert [(r["policy"], r["row"]) for r in results["rows"]] == [
-        (p, row) for p in ("diffusion", "decision_diffuser") for row in ("none", "pixel_noise=8")]
+        (p, row) for p in ("diffusion", "decision_diffuser") for row in ("none", "pixel_noise=52")]
     for row in results["rows"]:
         assert row["n"] == 2 and row["pc_success"] == 100 * row["successes"] / 2
         assert sum(row["failures"].values()) == 2 - row["successes"] and row["train_s"] > 0 and row["eval_s"] > 0
-    assert "| decision_diffuser | pixel_noise=8 |" in (out / "results.md").read_text()
+    assert "| decision_diffuser | pixel_noise=52 |" in (out / "results.md").read_text()
     # The same command again keeps every finished step; other settings on the same folder are refused.
     again = run_cli("lerobot-diffuser-metaworld", *args)
     assert "$ lerobot" not in again.stdout and again.stdout.count("kept ") == 6

@@ -99,8 +99,9 @@ class MetaworldBenchmarkConfig:
     eval_batch_size: int = 0
     # Steps an evaluation episode may take; 500 is Meta-World's limit, what `lerobot-eval --env.type=metaworld` runs.
     episode_length: int = 500
-    # The perturbation row: std of the camera noise in uint8 levels (--env.pixel_noise); 0 = no perturbation row.
-    pixel_noise: float = 8.0
+    # The perturbation row: std of the camera noise in uint8 levels at 480x480 (--env.pixel_noise); 52 is about 8
+    # levels after the policies' resize to 96x96; 0 = no perturbation row. Default 52.
+    pixel_noise: float = 52.0
 
     def __post_init__(self):
         check_finite(self)
