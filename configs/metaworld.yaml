@@ -5,7 +5,7 @@
 #   lerobot-diffuser-metaworld --config_path=configs/metaworld.yaml --task=reach-v3
 #   lerobot-diffuser-metaworld --config_path=configs/metaworld.yaml --task=drawer-open-v3
 #   lerobot-diffuser-metaworld --config_path=configs/metaworld.yaml --task=pick-place-v3
-# Each run writes outputs/metaworld/<task>/results.{json,md}. These are the command's defaults, spelled out, except
+# Each run writes outputs/metaworld/<task>/results.{json,md}. These are the command's defaults, spelled out.
 # pixel_noise: 52 levels at 480x480 is a std of about 8 levels after the policies' resize to 96x96
 # (experiments/2026-12-24-metaworld-noise-row); reach-v3's published perturbation row ran at --pixel_noise=8
 # (1.1 levels after the resize), chosen before this was measured.
