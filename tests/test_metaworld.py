@@ -121,13 +121,30 @@ def test_the_runner_collects_labels_trains_and_evaluates_a_task_at_toy_size(tmp_
     assert "$ lerobot" not in again.stdout and again.stdout.count("kept ") == 6
     # A rerun may choose its rows: one of the policies, no perturbation row. An evaluation stopped after
     # lerobot-eval but before its timing file was written is run again from an empty folder.
+    # It may also join the rows of an earlier run of the same settings and data (here, this folder's own table).
     (out / "timing" / "eval_decision_diffuser_none.json").unlink()
+    earlier = tmp_path / "earlier.json"
+    earlier.write_text((out / "results.json").read_text())
     subset = run_cli("lerobot-diffuser-metaworld", *args[:-1], "--policies={decision_diffuser: [--policy.type=decision_diffuser]}",
-                     "--pixel_noise=0")
+                     "--pixel_noise=0", f"--join={earlier}")
     assert subset.stdout.count("$ lerobot-eval") == 1 and "$ lerobot-train" not in subset.stdout
     assert "removing the unfinished evaluation" in subset.stdout and subset.stdout.count("kept ") == 1
     assert len((out / "eval" / "decision_diffuser" / "none" / "episodes.jsonl").read_text().splitlines()) == 2
-    assert [(r["policy"], r["row"]) for r in json.loads((out / "results.json").read_text())["rows"]] == [("decision_diffuser", "none")]
+    joined = json.loads((out / "results.json").read_text())
+    assert [(r["policy"], r["row"]) for r in joined["rows"]] == [
+        ("diffusion", "none"), ("diffusion", "pixel_noise=52"), ("decision_diffuser", "none")]
+    assert joined["rows"][:2] == results["rows"][:2] and joined["joined"]["policies"] == ["diffusion"]
+    assert set(joined["config"]["policies"]) == {"diffusion", "decision_diffuser"}
+    assert "The rows of diffusion are those of" in (out / "results.md").read_text()
+    # Rows of other data (another recorded action) or other settings do not join.
+    earlier.write_text(json.dumps({**results, "data": {"actions_sha256": "0" * 64}}))
+    other_data = run_in_process("lerobot-diffuser-metaworld", *args[:-1], "--pixel_noise=0", f"--join={earlier}",
+                                "--policies={decision_diffuser: [--policy.type=decision_diffuser]}")
+    assert other_data.returncode == 2 and "differs from this one in the recorded actions" in other_data.stderr
+    earlier.write_text(json.dumps({**results, "config": {**results["config"], "discount": 0.9}}))
+    other_settings = run_in_process("lerobot-diffuser-metaworld", *args[:-1], "--pixel_noise=0", f"--join={earlier}",
+                                    "--policies={decision_diffuser: [--policy.type=decision_diffuser]}")
+    assert other_settings.returncode == 2 and "differs from this one in discount;" in other_settings.stderr
     other_flags = run_in_process("lerobot-diffuser-metaworld", *args[:-1],
                                  "--policies={decision_diffuser: [--policy.type=decision_diffuser, --policy.guidance_weight=2.0]}")
     assert other_flags.returncode == 2 and "holds a run with other settings (policies.decision_diffuser)" in other_flags.stderr

@@ -13,6 +13,7 @@ steps), and its card states the expert's success rate. Label it with `lerobot-di
 --reward.type=sparse_success` (the per-frame `next.success`).
 """
 
+import hashlib
 import json
 import shutil
 import sys
@@ -101,6 +102,9 @@ def collect_metaworld(cfg: MetaworldCollectConfig) -> dict:
     env, description = _make_env(cfg.task)
     rng = np.random.default_rng(cfg.seed)
     episodes = []
+    # The digest of every recorded action in order: two collections with the same flags give the same data only if
+    # they agree (the runner checks it before it joins rows of runs on two machines).
+    digest = hashlib.sha256()
     try:
         dataset = LeRobotDataset.create(cfg.repo_id, fps=FPS, features=_features(cfg.use_videos), root=out,
                                         use_videos=cfg.use_videos)
@@ -112,6 +116,7 @@ def collect_metaworld(cfg: MetaworldCollectConfig) -> dict:
                 # Meta-World's expert reads the full observation of the env LeRobot wraps.
                 action = env.expert_policy.get_action(metaworld_full_observation(env))
                 action = np.clip(action + cfg.action_noise * rng.standard_normal(action.shape), -1.0, 1.0).astype(np.float32)
+                digest.update(action.tobytes())
                 following, reward, terminated, truncated, info = env.step(action)
                 success = bool(info["is_success"])
                 last = terminated or truncated or step == cfg.max_steps - 1
@@ -128,7 +133,7 @@ def collect_metaworld(cfg: MetaworldCollectConfig) -> dict:
         dataset.finalize()
         rate = sum(e["success"] for e in episodes) / len(episodes)
         record = {"env": "metaworld", "task": cfg.task, **asdict(cfg), "expert": "Meta-World's scripted policy",
-                  "expert_success_rate": rate}
+                  "expert_success_rate": rate, "actions_sha256": digest.hexdigest()}
         (out / COLLECTION_FILE).write_text(json.dumps(record, indent=2))
         (out / EPISODES_FILE).write_text("".join(json.dumps(e) + "\n" for e in episodes))
         _write_card(out, cfg, rate, description)

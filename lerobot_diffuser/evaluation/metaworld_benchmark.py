@@ -20,6 +20,10 @@ success radius).
 A run that stopped goes on where it stopped with the same command: a finished step (a dataset, a
 checkpoint, an evaluation) is kept. A rerun may run some of the policies or no perturbation row; it refuses
 other data, recipe or panel settings, and other flags for a policy the folder holds (`run.json` records them).
+
+A table may be measured in parts, on one machine or several: `--join=<an earlier results.json>` keeps that
+file's rows of the policies this run does not train, once its settings and its data (the digest of every
+recorded action, which the collection writes) are checked to be this run's; `results.json` names them.
 """
 
 from __future__ import annotations
@@ -46,7 +50,7 @@ RUN_FILE = "run.json"
 NO_PROGRESS_FRACTION = 0.9
 # Fields a rerun on the same folder may change: which perturbation row it runs and how many envs run at once
 # (the panel's seeds stay); `policies` may be a subset (see _check_run_record); every other must match run.json.
-_ROW_CHOICE = {"eval_batch_size", "pixel_noise"}
+_ROW_CHOICE = {"eval_batch_size", "pixel_noise", "join"}
 
 
 def _recipe() -> list[str]:
@@ -102,6 +106,10 @@ class MetaworldBenchmarkConfig:
     # The perturbation row: std of the camera noise in uint8 levels at 480x480 (--env.pixel_noise); 52 is about 8
     # levels after the policies' resize to 96x96; 0 = no perturbation row. Default 52.
     pixel_noise: float = 52.0
+    # An earlier run's results.json (e.g. a published docs/results/metaworld_<task>.json measured on another
+    # machine): its rows of policies this run does not train join this table, once its settings and data digest
+    # are checked to be this run's. Empty (the default) = none.
+    join: str = ""
 
     def __post_init__(self):
         check_finite(self)
@@ -208,6 +216,32 @@ def _episode_records(row_dir: Path, cfg: MetaworldBenchmarkConfig, successes: li
     return records
 
 
+def _joined_rows(cfg: MetaworldBenchmarkConfig, digest: str) -> tuple[list[dict], dict[str, list[str]]]:
+    """The rows of `--join`'s policies this run does not train, and their flags; refused unless that run had this
+    run's settings (data, recipe, panel; the flags of a policy both hold) and recorded the same actions."""
+    if not cfg.join:
+        return [], {}
+    path = Path(cfg.join)
+    try:
+        earlier = json.loads(path.read_text())
+        settings, rows = earlier["config"], earlier["rows"]
+    except (OSError, ValueError, KeyError, TypeError):
+        raise EvaluationError(f"--join={path}: expected the results.json of an earlier lerobot-diffuser-metaworld "
+                              "run (with its config and rows); check the path.") from None
+    skip = _ROW_CHOICE | {"policies", "output_dir"}
+    mine = {k: v for k, v in dataclasses.asdict(cfg).items() if k not in skip}
+    changed = sorted(k for k in set(mine) | (set(settings) - skip) if settings.get(k) != mine.get(k))
+    changed += sorted(f"policies.{name}" for name, flags in cfg.policies.items()
+                      if settings.get("policies", {}).get(name, flags) != flags)
+    if earlier.get("data", {}).get("actions_sha256") != digest:
+        changed.append("the recorded actions (data.actions_sha256)")
+    if changed:
+        raise EvaluationError(f"--join={path}: that run differs from this one in {', '.join(changed)}; its rows cannot "
+                              "join this table. Run it with the same settings, or leave --join out.")
+    kept = [row for row in rows if row["policy"] not in cfg.policies]
+    return kept, {name: settings["policies"][name] for name in dict.fromkeys(row["policy"] for row in kept)}
+
+
 def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
     out = Path(cfg.output_dir)
     _check_run_record(out, cfg)
@@ -222,9 +256,14 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
         _run(["lerobot-diffuser-label-returns", f"--repo_id=local/metaworld_{name}", f"--root={data}",
               f"--output_repo_id=local/metaworld_{name}_rtg", f"--output_root={labelled}", f"--reward.type={cfg.reward}",
               f"--discount={cfg.discount}"])
-    expert = json.loads((data / "meta" / "collection.json").read_text())["expert_success_rate"]
+    collection = json.loads((data / "meta" / "collection.json").read_text())
+    expert, digest = collection["expert_success_rate"], collection.get("actions_sha256")
+    if digest is None:
+        raise EvaluationError(f"{data / 'meta' / 'collection.json'} records no actions digest (collected by an older "
+                              f"release); delete {data.parent} and rerun this command to collect again.")
+    joined, joined_policies = _joined_rows(cfg, digest)
 
-    rows = []
+    rows = list(joined)
     for policy, flags in cfg.policies.items():
         train_dir = out / "train" / policy
         checkpoint = train_dir / "checkpoints" / "last" / "pretrained_model"
@@ -261,7 +300,10 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
                 "failures": {label: labels.count(label) for label in sorted(set(labels))},
                 "train_s": round(train_s, 1), "eval_s": round(eval_s, 1),
             })
-    result = {"task": cfg.task, "expert_success_rate": expert, "config": dataclasses.asdict(cfg), "rows": rows,
+    config = dataclasses.asdict(cfg)
+    config["policies"] = {**joined_policies, **cfg.policies}
+    result = {"task": cfg.task, "expert_success_rate": expert, "config": config, "rows": rows,
+              "data": {"actions_sha256": digest}, "joined": {"from": cfg.join, "policies": list(joined_policies)},
               "evaluation": "lerobot-eval --env.type=metaworld_eval (LeRobot's MetaworldEnv, its 480x480 corner2 camera)"}
     (out / "results.json").write_text(json.dumps(result, indent=2))
     (out / "results.md").write_text(table(result))
@@ -272,6 +314,9 @@ def table(result: dict) -> str:
     lines = [f"Meta-World {result['task']} from pixels (expert success in the demonstrations: {result['expert_success_rate']:.0%}); "
              f"{result['evaluation']}.", "",
              "| policy | row | pc_success | 95% interval | failures | train s | eval s |", "|---|---|---|---|---|---|---|"]
+    if result.get("joined", {}).get("policies"):
+        lines[1:1] = ["", f"The rows of {', '.join(result['joined']['policies'])} are those of {result['joined']['from']} "
+                          "(the same settings and recorded actions)."]
     for r in result["rows"]:
         interval = r["interval"]
         failures = ", ".join(f"{k} {v}" for k, v in r["failures"].items()) or "-"
