@@ -1,6 +1,7 @@
 """Meta-World's scripted experts recorded inside LeRobot's own MetaworldEnv (`lerobot-diffuser-collect-metaworld`):
 the dataset holds what `lerobot-eval --env.type=metaworld` gives a policy."""
 
+import hashlib
 import json
 
 import numpy as np
@@ -29,6 +30,9 @@ def test_two_expert_episodes_in_lerobots_env_load_and_record_their_collection(tm
     assert last_frames == [e["success"] for e in episodes]
     assert f"the expert succeeded in {record['expert_success_rate']:.0%}" in (out / "README.md").read_text()
     assert training_seeds(out)[0] == {100000, 100001}  # the evaluation's training-seed guard reads them
+    # The digest is that of the stored actions, in order (what the runner's --join compares).
+    actions = np.stack([dataset.hf_dataset[i]["action"].numpy() for i in range(len(dataset))]).astype(np.float32)
+    assert record["actions_sha256"] == hashlib.sha256(actions.tobytes()).hexdigest()
     assert "expert success" in result.stdout
 
 
@@ -121,29 +125,36 @@ def test_the_runner_collects_labels_trains_and_evaluates_a_task_at_toy_size(tmp_
     assert "$ lerobot" not in again.stdout and again.stdout.count("kept ") == 6
     # A rerun may choose its rows: one of the policies, no perturbation row. An evaluation stopped after
     # lerobot-eval but before its timing file was written is run again from an empty folder.
-    # It may also join the rows of an earlier run of the same settings and data (here, this folder's own table).
     (out / "timing" / "eval_decision_diffuser_none.json").unlink()
-    earlier = tmp_path / "earlier.json"
-    earlier.write_text((out / "results.json").read_text())
     subset = run_cli("lerobot-diffuser-metaworld", *args[:-1], "--policies={decision_diffuser: [--policy.type=decision_diffuser]}",
-                     "--pixel_noise=0", f"--join={earlier}")
+                     "--pixel_noise=0")
     assert subset.stdout.count("$ lerobot-eval") == 1 and "$ lerobot-train" not in subset.stdout
     assert "removing the unfinished evaluation" in subset.stdout and subset.stdout.count("kept ") == 1
     assert len((out / "eval" / "decision_diffuser" / "none" / "episodes.jsonl").read_text().splitlines()) == 2
+    assert [(r["policy"], r["row"]) for r in json.loads((out / "results.json").read_text())["rows"]] == [("decision_diffuser", "none")]
+    # A table measured in parts: --join keeps an earlier run's rows, of a policy this run does not train and of one
+    # it trains to the same weights (not evaluated again). The earlier run here is this folder's first table.
+    earlier = tmp_path / "earlier.json"
+    earlier.write_text(json.dumps(results))
+    subset_args = [*args[:-1], "--policies={decision_diffuser: [--policy.type=decision_diffuser]}", f"--join={earlier}"]
+    joined_run = run_cli("lerobot-diffuser-metaworld", *subset_args)
+    assert "$ lerobot-eval" not in joined_run.stdout and joined_run.stdout.count("joined decision_diffuser") == 2
     joined = json.loads((out / "results.json").read_text())
-    assert [(r["policy"], r["row"]) for r in joined["rows"]] == [
-        ("diffusion", "none"), ("diffusion", "pixel_noise=52"), ("decision_diffuser", "none")]
-    assert joined["rows"][:2] == results["rows"][:2] and joined["joined"]["policies"] == ["diffusion"]
+    assert joined["rows"] == results["rows"] and joined["joined"]["rows"] == [f"{p} {row}" for p, row in (
+        ("diffusion", "none"), ("diffusion", "pixel_noise=52"), ("decision_diffuser", "none"), ("decision_diffuser", "pixel_noise=52"))]
     assert set(joined["config"]["policies"]) == {"diffusion", "decision_diffuser"}
-    assert "The rows of diffusion are those of" in (out / "results.md").read_text()
+    assert f"are those of {earlier}" in (out / "results.md").read_text()
+    # Other weights: the rows of that policy are measured here (this folder's finished evaluations), not joined.
+    earlier.write_text(json.dumps({**results, "rows": [{**r, "checkpoint_sha256": "0" * 64} for r in results["rows"]]}))
+    other_weights = run_cli("lerobot-diffuser-metaworld", *subset_args)
+    assert "its rows are measured again here" in other_weights.stdout
+    assert json.loads((out / "results.json").read_text())["joined"]["rows"] == ["diffusion none", "diffusion pixel_noise=52"]
     # Rows of other data (another recorded action) or other settings do not join.
     earlier.write_text(json.dumps({**results, "data": {"actions_sha256": "0" * 64}}))
-    other_data = run_in_process("lerobot-diffuser-metaworld", *args[:-1], "--pixel_noise=0", f"--join={earlier}",
-                                "--policies={decision_diffuser: [--policy.type=decision_diffuser]}")
+    other_data = run_in_process("lerobot-diffuser-metaworld", *subset_args)
     assert other_data.returncode == 2 and "differs from this one in the recorded actions" in other_data.stderr
     earlier.write_text(json.dumps({**results, "config": {**results["config"], "discount": 0.9}}))
-    other_settings = run_in_process("lerobot-diffuser-metaworld", *args[:-1], "--pixel_noise=0", f"--join={earlier}",
-                                    "--policies={decision_diffuser: [--policy.type=decision_diffuser]}")
+    other_settings = run_in_process("lerobot-diffuser-metaworld", *subset_args)
     assert other_settings.returncode == 2 and "differs from this one in discount;" in other_settings.stderr
     other_flags = run_in_process("lerobot-diffuser-metaworld", *args[:-1],
                                  "--policies={decision_diffuser: [--policy.type=decision_diffuser, --policy.guidance_weight=2.0]}")

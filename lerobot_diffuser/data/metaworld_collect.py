@@ -9,7 +9,8 @@ Episode i resets with seed `--seed` + i (lerobot-eval seeds its episodes 1000, 1
 seed is far from them) and ends at the first success or after `--max_steps`. The expert's actions get
 Gaussian noise (`--action_noise`, clipped to [-1, 1]). The dataset records its collection like
 `lerobot-diffuser-collect` does (`meta/collection.json`, `meta/collection_episodes.jsonl`: seeds, success,
-steps), and its card states the expert's success rate. Label it with `lerobot-diffuser-label-returns
+steps; `actions_sha256`, a digest of every recorded action, tells two collections apart), and its card states the
+expert's success rate. Label it with `lerobot-diffuser-label-returns
 --reward.type=sparse_success` (the per-frame `next.success`).
 """
 

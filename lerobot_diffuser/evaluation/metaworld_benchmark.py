@@ -22,13 +22,16 @@ checkpoint, an evaluation) is kept. A rerun may run some of the policies or no p
 other data, recipe or panel settings, and other flags for a policy the folder holds (`run.json` records them).
 
 A table may be measured in parts, on one machine or several: `--join=<an earlier results.json>` keeps that
-file's rows of the policies this run does not train, once its settings and its data (the digest of every
-recorded action, which the collection writes) are checked to be this run's; `results.json` names them.
+file's rows, once its settings and its data (the digest of every recorded action, which the collection writes)
+are checked to be this run's: the rows of a policy this run does not train, and those of a policy it trains whose
+checkpoint has the digest the row records (training is deterministic on one machine's CPU: the same data, flags and
+seed give the same weights), which are then not evaluated again. `results.json` names the joined rows.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import shlex
 import shutil
@@ -106,9 +109,9 @@ class MetaworldBenchmarkConfig:
     # The perturbation row: std of the camera noise in uint8 levels at 480x480 (--env.pixel_noise); 52 is about 8
     # levels after the policies' resize to 96x96; 0 = no perturbation row. Default 52.
     pixel_noise: float = 52.0
-    # An earlier run's results.json (e.g. a published docs/results/metaworld_<task>.json measured on another
-    # machine): its rows of policies this run does not train join this table, once its settings and data digest
-    # are checked to be this run's. Empty (the default) = none.
+    # An earlier run's results.json (e.g. a published docs/results/metaworld_<task>.json, measured in another
+    # sitting): its rows join this table, once its settings and data digest are checked to be this run's (a
+    # trained policy's rows only if its checkpoint digest matches; those are not evaluated again). Default: empty, none.
     join: str = ""
 
     def __post_init__(self):
@@ -216,9 +219,9 @@ def _episode_records(row_dir: Path, cfg: MetaworldBenchmarkConfig, successes: li
     return records
 
 
-def _joined_rows(cfg: MetaworldBenchmarkConfig, digest: str) -> tuple[list[dict], dict[str, list[str]]]:
-    """The rows of `--join`'s policies this run does not train, and their flags; refused unless that run had this
-    run's settings (data, recipe, panel; the flags of a policy both hold) and recorded the same actions."""
+def _earlier_run(cfg: MetaworldBenchmarkConfig, digest: str) -> tuple[list[dict], dict[str, list[str]]]:
+    """`--join`'s rows and its policies' flags; refused unless that run had this run's settings (data, recipe,
+    panel; the flags of a policy both hold) and recorded the same actions."""
     if not cfg.join:
         return [], {}
     path = Path(cfg.join)
@@ -238,8 +241,15 @@ def _joined_rows(cfg: MetaworldBenchmarkConfig, digest: str) -> tuple[list[dict]
     if changed:
         raise EvaluationError(f"--join={path}: that run differs from this one in {', '.join(changed)}; its rows cannot "
                               "join this table. Run it with the same settings, or leave --join out.")
-    kept = [row for row in rows if row["policy"] not in cfg.policies]
-    return kept, {name: settings["policies"][name] for name in dict.fromkeys(row["policy"] for row in kept)}
+    return rows, settings["policies"]
+
+
+def _sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as file:
+        for block in iter(lambda: file.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
 
 
 def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
@@ -261,9 +271,8 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
     if digest is None:
         raise EvaluationError(f"{data / 'meta' / 'collection.json'} records no actions digest (collected by an older "
                               f"release); delete {data.parent} and rerun this command to collect again.")
-    joined, joined_policies = _joined_rows(cfg, digest)
-
-    rows = list(joined)
+    earlier, earlier_policies = _earlier_run(cfg, digest)
+    rows = [row for row in earlier if row["policy"] not in cfg.policies]
     for policy, flags in cfg.policies.items():
         train_dir = out / "train" / policy
         checkpoint = train_dir / "checkpoints" / "last" / "pretrained_model"
@@ -277,7 +286,16 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
         trained = json.loads((checkpoint / "config.json").read_text())["type"]
         if trained != asked:
             raise EvaluationError(f"{checkpoint} is a {trained} checkpoint, not the {asked} asked for; delete {train_dir} and rerun.")
+        weights = _sha256(checkpoint / "model.safetensors")
+        reusable = {r["row"]: r for r in earlier if r["policy"] == policy and r.get("checkpoint_sha256") == weights}
+        if any(r["policy"] == policy for r in earlier) and not reusable:
+            print(f"{policy}: this checkpoint's weights differ from those of --join's rows (another machine's arithmetic?); "
+                  "its rows are measured again here", flush=True)
         for row, env_flags in cfg.rows.items():
+            if row in reusable:
+                print(f"joined {policy} {row} from {cfg.join} (the same checkpoint)", flush=True)
+                rows.append(reusable[row])
+                continue
             row_dir = out / "eval" / policy / row
             # Unfinished: lerobot-eval stopped before its eval_info.json, or this command before its timing file
             # (run again into the same folder, the env's episode log would hold the panel twice).
@@ -298,12 +316,14 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
                 "policy": policy, "row": row, "pc_success": info["overall"]["pc_success"],
                 "successes": sum(successes), "n": len(successes), "interval": wilson(sum(successes), len(successes)),
                 "failures": {label: labels.count(label) for label in sorted(set(labels))},
-                "train_s": round(train_s, 1), "eval_s": round(eval_s, 1),
+                "train_s": round(train_s, 1), "eval_s": round(eval_s, 1), "checkpoint_sha256": weights,
             })
     config = dataclasses.asdict(cfg)
-    config["policies"] = {**joined_policies, **cfg.policies}
+    config["policies"] = {**{r["policy"]: earlier_policies[r["policy"]] for r in rows if r["policy"] not in cfg.policies},
+                          **cfg.policies}
+    joined = [f"{r['policy']} {r['row']}" for r in rows if any(r is e for e in earlier)]
     result = {"task": cfg.task, "expert_success_rate": expert, "config": config, "rows": rows,
-              "data": {"actions_sha256": digest}, "joined": {"from": cfg.join, "policies": list(joined_policies)},
+              "data": {"actions_sha256": digest}, "joined": {"from": cfg.join, "rows": joined},
               "evaluation": "lerobot-eval --env.type=metaworld_eval (LeRobot's MetaworldEnv, its 480x480 corner2 camera)"}
     (out / "results.json").write_text(json.dumps(result, indent=2))
     (out / "results.md").write_text(table(result))
@@ -314,8 +334,8 @@ def table(result: dict) -> str:
     lines = [f"Meta-World {result['task']} from pixels (expert success in the demonstrations: {result['expert_success_rate']:.0%}); "
              f"{result['evaluation']}.", "",
              "| policy | row | pc_success | 95% interval | failures | train s | eval s |", "|---|---|---|---|---|---|---|"]
-    if result.get("joined", {}).get("policies"):
-        lines[1:1] = ["", f"The rows of {', '.join(result['joined']['policies'])} are those of {result['joined']['from']} "
+    if result.get("joined", {}).get("rows"):
+        lines[1:1] = ["", f"Rows {', '.join(result['joined']['rows'])} are those of {result['joined']['from']} "
                           "(the same settings and recorded actions)."]
     for r in result["rows"]:
         interval = r["interval"]
