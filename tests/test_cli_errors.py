@@ -189,6 +189,12 @@ def test_metaworld_runner_bad_flag(tmp_path):
         "--task=push-v2: not a Meta-World task of this LeRobot; expected one of its 50 names, e.g. assembly-v3, basketball-v3, "
         "bin-picking-v3 (lerobot/envs/metaworld_config.json lists them)."))
     assert not (tmp_path / "x").exists()
+    result, lines = run_command("lerobot-diffuser-metaworld", "--task=reach-v3", f"--output_dir={tmp_path / 'x'}",
+                                f"--join={tmp_path / 'results.json'}", home=tmp_path)
+    assert_one_line_error(result, lines, (
+        f"--join={tmp_path / 'results.json'}: expected the results.json of an earlier lerobot-diffuser-metaworld run (with "
+        "its config and rows); check the path."))
+    assert not (tmp_path / "x").exists()  # refused before the run's folder is made
     # draccus reads a list flag as YAML, where an unquoted item with brackets is a nested list gone wrong
     result, lines = run_command("lerobot-diffuser-metaworld", "--task=reach-v3", "--train_args=[--policy.down_dims=[16,32]]",
                                 home=tmp_path)

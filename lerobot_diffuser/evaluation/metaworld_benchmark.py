@@ -219,29 +219,32 @@ def _episode_records(row_dir: Path, cfg: MetaworldBenchmarkConfig, successes: li
     return records
 
 
-def _earlier_run(cfg: MetaworldBenchmarkConfig, digest: str) -> tuple[list[dict], dict[str, list[str]]]:
-    """`--join`'s rows and its policies' flags; refused unless that run had this run's settings (data, recipe,
-    panel; the flags of a policy both hold) and recorded the same actions."""
+def _join_refused(cfg: MetaworldBenchmarkConfig, what: str) -> EvaluationError:
+    return EvaluationError(f"--join={cfg.join}: that run differs from this one in {what}; its rows cannot join this "
+                           "table. Run it with the same settings, or leave --join out.")
+
+
+def _earlier_run(cfg: MetaworldBenchmarkConfig) -> dict | None:
+    """`--join`'s results, refused (before anything runs) unless that run had this run's settings: data, recipe,
+    panel, and the flags of a policy both hold. Its recorded actions are compared once the data exists."""
     if not cfg.join:
-        return [], {}
-    path = Path(cfg.join)
+        return None
     try:
-        earlier = json.loads(path.read_text())
-        settings, rows = earlier["config"], earlier["rows"]
-    except (OSError, ValueError, KeyError, TypeError):
-        raise EvaluationError(f"--join={path}: expected the results.json of an earlier lerobot-diffuser-metaworld "
-                              "run (with its config and rows); check the path.") from None
+        earlier = json.loads(Path(cfg.join).read_text())
+    except (OSError, ValueError):
+        earlier = None
+    settings = earlier.get("config") if isinstance(earlier, dict) else None
+    if not (isinstance(settings, dict) and isinstance(settings.get("policies"), dict) and isinstance(earlier.get("rows"), list)):
+        raise EvaluationError(f"--join={cfg.join}: expected the results.json of an earlier lerobot-diffuser-metaworld "
+                              "run (with its config and rows); check the path.")
     skip = _ROW_CHOICE | {"policies", "output_dir"}
     mine = {k: v for k, v in dataclasses.asdict(cfg).items() if k not in skip}
     changed = sorted(k for k in set(mine) | (set(settings) - skip) if settings.get(k) != mine.get(k))
     changed += sorted(f"policies.{name}" for name, flags in cfg.policies.items()
-                      if settings.get("policies", {}).get(name, flags) != flags)
-    if earlier.get("data", {}).get("actions_sha256") != digest:
-        changed.append("the recorded actions (data.actions_sha256)")
+                      if settings["policies"].get(name, flags) != flags)
     if changed:
-        raise EvaluationError(f"--join={path}: that run differs from this one in {', '.join(changed)}; its rows cannot "
-                              "join this table. Run it with the same settings, or leave --join out.")
-    return rows, settings["policies"]
+        raise _join_refused(cfg, ", ".join(changed))
+    return earlier
 
 
 def _sha256(path: Path) -> str:
@@ -254,6 +257,7 @@ def _sha256(path: Path) -> str:
 
 def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
     out = Path(cfg.output_dir)
+    joining = _earlier_run(cfg)
     _check_run_record(out, cfg)
     data, labelled = out / "data" / "demonstrations", out / "data" / "labelled"
     name = cfg.task.replace("-", "_")
@@ -271,7 +275,9 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
     if digest is None:
         raise EvaluationError(f"{data / 'meta' / 'collection.json'} records no actions digest (collected by an older "
                               f"release); delete {data.parent} and rerun this command to collect again.")
-    earlier, earlier_policies = _earlier_run(cfg, digest)
+    if joining and joining.get("data", {}).get("actions_sha256") != digest:
+        raise _join_refused(cfg, "the recorded actions (data.actions_sha256)")
+    earlier, earlier_policies = (joining["rows"], joining["config"]["policies"]) if joining else ([], {})
     rows = [row for row in earlier if row["policy"] not in cfg.policies]
     for policy, flags in cfg.policies.items():
         train_dir = out / "train" / policy
