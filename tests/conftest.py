@@ -15,6 +15,25 @@ os.environ.setdefault("WANDB_MODE", "disabled")
 if os.environ.get("PYTEST_XDIST_WORKER"):
     os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+# LeRobot's AV1 encoder, run as root, leaves the thread that encoded at real-time priority (SCHED_FIFO 99; see
+# lerobot_diffuser/data/scheduling.py). Our collectors put it back themselves; a test that writes video through
+# LeRobot's own dataset code in this process would not, and every later test's lerobot-train and its data workers
+# would inherit it and take the CPU from everything else on the machine (seen in a CI run: a training outside the
+# suite slowed from about 1 s to 30 s a step). Each test starts and ends at the scheduling the worker started with.
+_SCHEDULING = (os.sched_getscheduler(0), os.sched_getparam(0))
+
+
+def _restore_scheduling():
+    if (os.sched_getscheduler(0), os.sched_getparam(0)) != _SCHEDULING:
+        os.sched_setscheduler(0, *_SCHEDULING)
+
+
+@pytest.fixture(autouse=True)
+def _scheduling_as_the_worker_started():
+    _restore_scheduling()
+    yield
+    _restore_scheduling()
+
 
 @pytest.fixture(scope="session")
 def pusht_image_dataset(tmp_path_factory) -> Path:

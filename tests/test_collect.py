@@ -2,6 +2,7 @@
 clobber, then lerobot-train a planner on it and lerobot-eval it in the same simulator."""
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -257,7 +258,10 @@ def test_pixels_only_collection_has_cameras_and_proprioception_only(tmp_path):
     flags = ["--env.type=robosuite", "--env.task=EdgeGrasp", "--env.privileged_state=false", f"--env.camera_name={cameras}",
              "--env.observation_height=32", "--env.observation_width=32", "--env.episode_length=120"]
     root = tmp_path / "edge_grasp_pixels"
+    scheduling = os.sched_getscheduler(0), os.sched_getparam(0)
     run_cli("lerobot-diffuser-collect", *flags, "--episodes=1", "--repo_id=local/edge_grasp_pixels", f"--root={root}")
+    # Encoding the cameras (libsvtav1, as root) must not leave this process, and the training below, at real-time priority.
+    assert (os.sched_getscheduler(0), os.sched_getparam(0)) == scheduling
     dataset = LeRobotDataset("local/edge_grasp_pixels", root=root)
     observed = {k for k in dataset.meta.features if k.startswith("observation.")}
     assert observed == {"observation.images.agentview", "observation.images.robot0_eye_in_hand", "observation.state"}

@@ -3,6 +3,7 @@ the dataset holds what `lerobot-eval --env.type=metaworld` gives a policy."""
 
 import hashlib
 import json
+import os
 
 import numpy as np
 import torch
@@ -15,8 +16,11 @@ def test_two_expert_episodes_in_lerobots_env_load_and_record_their_collection(tm
     from lerobot.datasets import LeRobotDataset
 
     out = tmp_path / "reach"
+    scheduling = os.sched_getscheduler(0), os.sched_getparam(0)
     result = run_cli("lerobot-diffuser-collect-metaworld", "--task=reach-v3", "--repo_id=local/metaworld_reach", f"--root={out}",
                      "--episodes=2", "--max_steps=60", "--seed=100000")
+    # Encoding the camera (libsvtav1, as root) must not leave this process at real-time priority.
+    assert (os.sched_getscheduler(0), os.sched_getparam(0)) == scheduling
     dataset = LeRobotDataset("local/metaworld_reach", root=out)
     assert dataset.num_episodes == 2 and dataset.meta.video_keys == ["observation.image"]
     assert dataset.features["observation.state"]["shape"] == (4,) and dataset.features["action"]["shape"] == (4,)

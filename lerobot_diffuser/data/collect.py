@@ -45,6 +45,7 @@ from lerobot.utils.constants import (
 from tqdm import tqdm
 
 from lerobot_diffuser.cli import check_config_file, exit_on_user_error
+from lerobot_diffuser.data.scheduling import keep_scheduling
 from lerobot_diffuser.signals import interrupt_on_sigterm
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.card import card_kwargs, write_card
@@ -344,11 +345,13 @@ def collect(cfg: CollectConfig) -> LeRobotDataset:
     try:
         # VideoEncodingManager finalizes the dataset even on Ctrl-C, dropping the unfinished
         # episode, so what is on disk is always a valid dataset that --resume=true can continue.
-        with VideoEncodingManager(dataset), (root / EPISODES_FILE).open("a") as episode_log:
+        # keep_scheduling: LeRobot's AV1 encoder leaves this thread at real-time priority when run as root.
+        with keep_scheduling(), VideoEncodingManager(dataset), (root / EPISODES_FILE).open("a") as episode_log:
             for index in progress:
                 episode_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, index]))
                 record = run_episode(env, expert, dataset, cfg.seed + index, episode_rng, cfg.hold_steps)
-                dataset.save_episode()
+                with keep_scheduling():
+                    dataset.save_episode()
                 record = {"episode_index": index, **record}
                 episode_log.write(json.dumps(record) + "\n")
                 episode_log.flush()

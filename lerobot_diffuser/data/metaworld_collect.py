@@ -28,6 +28,7 @@ from lerobot_diffuser.cli import check_config_file, exit_on_user_error
 from lerobot_diffuser.compat.lerobot_internals import metaworld_full_observation
 from lerobot_diffuser.config_checks import check_finite
 from lerobot_diffuser.data.provenance import COLLECTION_FILE, EPISODES_FILE
+from lerobot_diffuser.data.scheduling import keep_scheduling
 from lerobot_diffuser.errors import UserInputError
 
 FPS = 80  # MetaworldEnv.metadata["render_fps"]
@@ -129,9 +130,12 @@ def collect_metaworld(cfg: MetaworldCollectConfig) -> dict:
                 observation = following
                 if last:
                     break
-            dataset.save_episode()
+            # LeRobot's AV1 encoder leaves this thread at real-time priority when run as root (data/scheduling.py).
+            with keep_scheduling():
+                dataset.save_episode()
             episodes.append({"episode_index": index, "seed": seed, "success": success, "steps": step + 1})
-        dataset.finalize()
+        with keep_scheduling():
+            dataset.finalize()
         rate = sum(e["success"] for e in episodes) / len(episodes)
         record = {"env": "metaworld", "task": cfg.task, **asdict(cfg), "expert": "Meta-World's scripted policy",
                   "expert_success_rate": rate, "actions_sha256": digest.hexdigest()}
