@@ -24,8 +24,8 @@ other data, recipe or panel settings, and other flags for a policy the folder ho
 A table may be measured in parts, on one machine or several: `--join=<an earlier results.json>` keeps that
 file's rows, once its settings and its data (the digest of every recorded action, which the collection writes)
 are checked to be this run's: the rows of a policy this run does not train, and those of a policy it trains whose
-checkpoint has the digest the row records (training is deterministic on one machine's CPU: the same data, flags and
-seed give the same weights), which are then not evaluated again. `results.json` names the joined rows.
+checkpoint has the digest the row records (training is deterministic on one machine and install, not across
+machines), which are then not evaluated again. `results.json` names the joined rows.
 """
 
 from __future__ import annotations
