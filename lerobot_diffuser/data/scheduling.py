@@ -25,6 +25,6 @@ def keep_scheduling():
     try:
         yield
     finally:
-        if (os.sched_getscheduler(0), os.sched_getparam(0).sched_priority) != (policy, param.sched_priority):
+        if (os.sched_getscheduler(0), os.sched_getparam(0)) != (policy, param):
             # Lowering one's own priority back to where it was needs no privilege.
             os.sched_setscheduler(0, policy, param)

@@ -247,14 +247,6 @@ def _earlier_run(cfg: MetaworldBenchmarkConfig) -> dict | None:
     return earlier
 
 
-def _sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with path.open("rb") as file:
-        for block in iter(lambda: file.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
 def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
     out = Path(cfg.output_dir)
     joining = _earlier_run(cfg)
@@ -292,7 +284,8 @@ def run_benchmark(cfg: MetaworldBenchmarkConfig) -> dict:
         trained = json.loads((checkpoint / "config.json").read_text())["type"]
         if trained != asked:
             raise EvaluationError(f"{checkpoint} is a {trained} checkpoint, not the {asked} asked for; delete {train_dir} and rerun.")
-        weights = _sha256(checkpoint / "model.safetensors")
+        with (checkpoint / "model.safetensors").open("rb") as file:
+            weights = hashlib.file_digest(file, "sha256").hexdigest()
         reusable = {r["row"]: r for r in earlier if r["policy"] == policy and r.get("checkpoint_sha256") == weights}
         if any(r["policy"] == policy for r in earlier) and not reusable:
             print(f"{policy}: this checkpoint's weights differ from those of --join's rows (another machine's arithmetic?); "
